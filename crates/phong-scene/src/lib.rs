@@ -1,0 +1,1 @@
+//! phong's scene files and model loaders.
