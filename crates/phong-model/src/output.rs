@@ -25,8 +25,8 @@ impl OutputTransform {
     /// One channel, linear, to its encoded value in [0, 1] (NaN becomes 0).
     #[inline]
     pub fn encode(self, x: f32) -> f32 {
-        // `max` first turns NaN into 0.
-        let c = x.max(0.0).min(1.0);
+        // Not `clamp`, which keeps NaN: a NaN fails `x > 0` and becomes 0.
+        let c = if x > 0.0 { x.min(1.0) } else { 0.0 };
         match self {
             OutputTransform::Srgb => srgb_encode(c),
             OutputTransform::Linear => c,

@@ -152,8 +152,8 @@ pub fn shade_terms(
                 None => continue,
             },
         };
-        // `!(x > 0)` also skips a NaN factor (a light exactly at p).
-        if !(sample.factor > 0.0) {
+        // A NaN factor (a spot light exactly at p) is skipped like a zero one.
+        if sample.factor.is_nan() || sample.factor <= 0.0 {
             continue;
         }
         let (ld, ls, la) = light.colors();
@@ -162,7 +162,8 @@ pub fn shade_terms(
             continue;
         }
         let n_dot_l = n.dot(sample.l);
-        if n_dot_l <= 0.0 || !visible(j, &sample) {
+        // A NaN n·l is skipped too: a point or spot light exactly at p has no direction l.
+        if n_dot_l.is_nan() || n_dot_l <= 0.0 || !visible(j, &sample) {
             continue;
         }
         terms.diffuse += (sample.factor * n_dot_l) * material.diffuse * ld;

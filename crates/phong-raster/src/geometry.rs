@@ -1,0 +1,159 @@
+//! The geometry stage of a frame: every mesh vertex to clip and screen space, then every
+//! triangle culled, clipped where it must be, and binned into the tiles its bounding box
+//! touches. Both steps run in parallel; binning works on fixed chunks of triangles, each with
+//! its own bins, and a tile reads the chunks in order, so the triangles of a tile are always in
+//! scene order whatever the thread count (depth ties then resolve the same way every time).
+//!
+//! All storage is kept between frames: vectors are cleared, not dropped.
+
+use crate::clip::ClipPlanes;
+use crate::raster::{footprint, ScreenVertex, OUT_NEAR};
+use crate::scene_data::SceneData;
+use crate::tiles::TileGrid;
+use crate::view::View;
+use rayon::prelude::*;
+
+/// Triangles per binning chunk: large enough to amortize a chunk's bins, small enough to
+/// balance two or more threads on a million triangles.
+pub const TRIANGLES_PER_CHUNK: usize = 16 * 1024;
+/// Vertices per transform task.
+const VERTICES_PER_TASK: usize = 16 * 1024;
+/// Marks a bin entry that indexes the chunk's clipped triangles rather than the scene's.
+pub const CLIPPED: u32 = 1 << 31;
+
+/// A piece of a triangle that clipping produced.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClippedTriangle {
+    /// Its screen vertices (all in front of the near plane, inside the guard band).
+    pub vertices: [ScreenVertex; 3],
+    /// The global index of the triangle it came from.
+    pub triangle: u32,
+}
+
+/// One chunk's bins.
+#[derive(Clone, Debug, Default)]
+pub struct Chunk {
+    /// Per tile, the entries of this chunk's triangles that touch it, in triangle order.
+    pub bins: Vec<Vec<u32>>,
+    /// Clipped pieces, referenced by entries with the [`CLIPPED`] bit.
+    pub clipped: Vec<ClippedTriangle>,
+}
+
+/// The per-frame geometry buffers.
+#[derive(Clone, Debug, Default)]
+pub struct Geometry {
+    /// Every vertex in screen space.
+    pub vertices: Vec<ScreenVertex>,
+    /// The binning chunks.
+    pub chunks: Vec<Chunk>,
+}
+
+impl Geometry {
+    /// Transforms and bins every triangle of `data` for `view` over `tiles`.
+    pub fn run(&mut self, data: &SceneData, view: &View, planes: &ClipPlanes, tiles: &TileGrid) {
+        self.transform(data, view, planes);
+        let n_chunks = data.triangles.len().div_ceil(TRIANGLES_PER_CHUNK);
+        self.chunks.resize_with(n_chunks, Chunk::default);
+        let n_tiles = tiles.count();
+        let vertices = &self.vertices;
+        self.chunks.par_iter_mut().enumerate().for_each(|(c, chunk)| {
+            chunk.bins.resize_with(n_tiles, Vec::new);
+            chunk.bins.iter_mut().for_each(Vec::clear);
+            chunk.clipped.clear();
+            let start = c * TRIANGLES_PER_CHUNK;
+            let end = (start + TRIANGLES_PER_CHUNK).min(data.triangles.len());
+            for t in start..end {
+                bin_triangle(data, view, planes, tiles, vertices, t as u32, chunk);
+            }
+        });
+    }
+
+    fn transform(&mut self, data: &SceneData, view: &View, planes: &ClipPlanes) {
+        let m = view.clip_from_world;
+        self.vertices
+            .resize(data.positions.len(), ScreenVertex::default());
+        self.vertices
+            .par_chunks_mut(VERTICES_PER_TASK)
+            .zip(data.positions.par_chunks(VERTICES_PER_TASK))
+            .for_each(|(out, pos)| {
+                for (o, p) in out.iter_mut().zip(pos) {
+                    let c = m * p.extend(1.0);
+                    let inv_w = 1.0 / c.w;
+                    *o = ScreenVertex {
+                        x: c.x * inv_w,
+                        y: c.y * inv_w,
+                        key: inv_w,
+                        outside: planes.outcode(c),
+                    };
+                }
+            });
+    }
+}
+
+/// Culls, clips and bins triangle `t` into `chunk`.
+#[inline]
+fn bin_triangle(
+    data: &SceneData,
+    view: &View,
+    planes: &ClipPlanes,
+    tiles: &TileGrid,
+    vertices: &[ScreenVertex],
+    t: u32,
+    chunk: &mut Chunk,
+) {
+    let [a, b, c] = data.triangles[t as usize];
+    let v = [
+        vertices[a as usize],
+        vertices[b as usize],
+        vertices[c as usize],
+    ];
+    let cull_back = !data.meshes[data.triangle_meshes[t as usize] as usize].two_sided;
+    let outside = v[0].outside | v[1].outside | v[2].outside;
+    if outside == 0 {
+        push(tiles, &v, t, cull_back, &mut chunk.bins);
+        return;
+    }
+    if v[0].outside & v[1].outside & v[2].outside & OUT_NEAR != 0 {
+        return;
+    }
+    let m = view.clip_from_world;
+    let p = &data.positions;
+    let clip = [a, b, c].map(|i| m * p[i as usize].extend(1.0));
+    let Chunk { bins, clipped } = chunk;
+    planes.clip(clip, &mut |piece| {
+        let entry = CLIPPED | clipped.len() as u32;
+        if push(tiles, &piece, entry, cull_back, bins) {
+            clipped.push(ClippedTriangle {
+                vertices: piece,
+                triangle: t,
+            });
+        }
+    });
+}
+
+/// Adds `entry` to the bins of the tiles the triangle's bounding box touches; false if it was
+/// culled or covers no sample.
+#[inline]
+fn push(
+    tiles: &TileGrid,
+    v: &[ScreenVertex; 3],
+    entry: u32,
+    cull_back: bool,
+    bins: &mut [Vec<u32>],
+) -> bool {
+    let Some(f) = footprint(v, tiles.grid_w, tiles.grid_h) else {
+        return false;
+    };
+    if cull_back && !f.front {
+        return false;
+    }
+    let (tx0, tx1) = (tiles.tile_x(f.i0), tiles.tile_x(f.i1));
+    let (ty0, ty1) = (tiles.tile_y(f.j0), tiles.tile_y(f.j1));
+    for ty in ty0..=ty1 {
+        let row = (ty * tiles.tiles_x) as usize;
+        for tx in tx0..=tx1 {
+            bins[row + tx as usize].push(entry);
+        }
+    }
+    true
+}

@@ -1,0 +1,57 @@
+//! phong's real-time CPU rasterizer: the same Phong model as the ray tracer, drawn the way a
+//! GPU would — transform, clip, bin into 64×64 tiles, then per tile a visibility pass and a
+//! deferred shading pass that lights each visible sample once, eight at a time with SIMD.
+//!
+//! - Meshes are rasterized with the top-left fill rule and perspective-correct interpolation;
+//!   `Mesh::shading` picks flat, Gouraud or Phong (default) shading.
+//! - Spheres and planes are not tessellated: each sample intersects its primary ray with the
+//!   true shape ([`analytic`]), so they match the ray tracer pixel for pixel.
+//! - Pixel centres, primary rays, and the shading point, normal and view vector are the
+//!   tracer's (`MODEL.md`), so with shadows off and `max_depth = 1` the two back ends agree to
+//!   `f32` rounding except at silhouettes.
+//! - Shadows (off by default here) come from shadow maps ([`shadow`]); anti-aliasing is
+//!   ordered-grid supersampling ([`aa`]).
+//! - Output is the same bytes for any thread count: work is split into fixed chunks and tiles
+//!   whose results never depend on which thread ran them.
+//!
+//! ```
+//! use phong_model::{Light, Material, Object, PointLight, Renderer, Scene, Sphere, Vec3};
+//! use std::sync::Arc;
+//!
+//! let mut scene = Scene::default();
+//! scene.settings.width = 32;
+//! scene.settings.height = 24;
+//! scene.materials.push(Material::default());
+//! scene.lights.push(Light::Point(PointLight::new(Vec3::new(0.0, 3.0, 3.0))));
+//! scene.objects.push(Object::Sphere(Sphere {
+//!     center: Vec3::ZERO,
+//!     radius: 1.0,
+//!     material: 0,
+//!     two_sided: true,
+//! }));
+//! let mut r = phong_raster::Rasterizer::new(Arc::new(scene)).unwrap();
+//! let image = r.render(&phong_model::NoProgress).unwrap();
+//! // The sphere covers the centre of the image and the light reaches it.
+//! assert!(image.get(16, 12).x > 0.1);
+//! // The corner sees the black background.
+//! assert_eq!(image.get(0, 0), Vec3::ZERO);
+//! ```
+
+pub mod aa;
+pub mod analytic;
+pub mod clip;
+pub mod geometry;
+pub mod gouraud;
+pub mod raster;
+pub mod renderer;
+pub mod scene_data;
+pub mod shade8;
+pub mod shading;
+pub mod shadow;
+pub mod simd;
+pub mod surface;
+pub mod surface8;
+pub mod tiles;
+pub mod view;
+
+pub use renderer::Rasterizer;

@@ -1,0 +1,225 @@
+//! The [`Rasterizer`]: a frame is the geometry stage (transform, clip, bin; in parallel), then
+//! per tile, in parallel and in a fixed tile order, a visibility pass (planes, sphere impostors,
+//! binned triangles into the tile's depth and id buffers), a shading pass (each visible sample
+//! once) and the resolve into the output image.
+//!
+//! Every buffer — screen vertices, bins, per-thread tile buffers, Gouraud colours — lives in
+//! the rasterizer and is reused by the next frame; after the first frame at a given size a
+//! frame allocates nothing.
+
+use crate::aa::SampleGrid;
+use crate::analytic::Analytic;
+use crate::clip::ClipPlanes;
+use crate::geometry::{Geometry, CLIPPED};
+use crate::gouraud::vertex_colors;
+use crate::raster::{draw_triangle, TileTarget};
+use crate::scene_data::{Primitive, SceneData};
+use crate::shading::{resolve, shade_tile, ShadeContext};
+use crate::shadow::ShadowMaps;
+use crate::simd::Level;
+use crate::tiles::TileGrid;
+use crate::view::View;
+use glam::Vec3;
+use phong_model::{Image, Limits, Progress, RenderError, RenderStats, Renderer, Scene};
+use rayon::prelude::*;
+use std::sync::{Arc, Mutex};
+
+/// One worker's tile buffers.
+#[derive(Debug, Default)]
+struct Scratch {
+    depth: Vec<f32>,
+    ids: Vec<u32>,
+    colors: Vec<Vec3>,
+    row: Vec<Vec3>,
+}
+
+/// The real-time CPU rasterizer back end (`--backend raster`).
+pub struct Rasterizer {
+    data: SceneData,
+    level: Level,
+    geometry: Geometry,
+    analytic: Analytic,
+    gouraud: Vec<Vec3>,
+    shadows: Option<ShadowMaps>,
+    scratch: Vec<Mutex<Scratch>>,
+    stats: RenderStats,
+}
+
+/// Limits that only refuse an empty image: the caller (the CLI) applies the real ones.
+const NO_LIMITS: Limits = Limits {
+    max_side: u32::MAX,
+    max_pixels: u64::MAX,
+    max_samples: u32::MAX,
+    max_triangles: u64::MAX,
+    max_memory_bytes: u64::MAX,
+};
+
+impl Rasterizer {
+    /// Prepares per-object data (vertex buffers in world space, tile bins' storage).
+    pub fn new(scene: Arc<Scene>) -> Result<Rasterizer, RenderError> {
+        let start = std::time::Instant::now();
+        let data = SceneData::new(scene)?;
+        let mut r = Rasterizer {
+            data,
+            level: Level::detect(),
+            geometry: Geometry::default(),
+            analytic: Analytic::default(),
+            gouraud: Vec::new(),
+            shadows: None,
+            scratch: Vec::new(),
+            stats: RenderStats::default(),
+        };
+        r.stats.build_ms = start.elapsed().as_secs_f64() * 1e3;
+        Ok(r)
+    }
+
+    /// Replaces the scene (e.g. a viewer moved a light) keeping buffers.
+    pub fn set_scene(&mut self, scene: Arc<Scene>) -> Result<(), RenderError> {
+        self.data = SceneData::new(scene)?;
+        self.shadows = None;
+        Ok(())
+    }
+
+    /// Forces the portable (non-AVX2) shading path, for tests that compare the two.
+    #[doc(hidden)]
+    pub fn force_portable_simd(&mut self) {
+        self.level = Level::Portable;
+    }
+}
+
+/// Writes tiles' pixels into the output image from worker threads.
+struct ImageWriter {
+    ptr: *mut Vec3,
+    width: usize,
+    len: usize,
+}
+
+// SAFETY: the writer only hands out writes to disjoint pixel ranges (each tile owns its own
+// rectangle of the image), see `write_row`.
+unsafe impl Sync for ImageWriter {}
+
+impl ImageWriter {
+    /// Copies `pixels` to row `y` from column `x`.
+    ///
+    /// # Safety
+    /// No two threads may write the same pixel during one frame; tiles are disjoint rectangles,
+    /// and each tile is rendered by exactly one task.
+    unsafe fn write_row(&self, x: u32, y: u32, pixels: &[Vec3]) {
+        let start = y as usize * self.width + x as usize;
+        assert!(start + pixels.len() <= self.len, "tile row outside the image");
+        // SAFETY: in bounds (asserted), and disjoint from every other task's writes (caller).
+        unsafe {
+            std::ptr::copy_nonoverlapping(pixels.as_ptr(), self.ptr.add(start), pixels.len());
+        }
+    }
+}
+
+impl Renderer for Rasterizer {
+    fn name(&self) -> &'static str {
+        "raster"
+    }
+
+    fn render_into(&mut self, target: &mut Image, progress: &dyn Progress) -> Result<(), RenderError> {
+        let scene = self.data.scene.clone();
+        let s = &scene.settings;
+        NO_LIMITS.check_image(s.width, s.height, s.samples)?;
+        let grid = SampleGrid::new(s.samples);
+        let view = View::new(&scene, grid, self.data.bounds);
+        let tiles = TileGrid::new(view.grid_w, view.grid_h, grid);
+        target.resize(s.width, s.height);
+        let planes = ClipPlanes::new(view.znear, view.grid_w, view.grid_h);
+        let t0 = std::time::Instant::now();
+        self.geometry.run(&self.data, &view, &planes, &tiles);
+        let t_geo = t0.elapsed();
+        self.analytic.setup(&self.data, &view, &tiles);
+        if scene.shadows(false) && self.shadows.is_none() {
+            self.shadows = Some(ShadowMaps::default());
+        }
+        let shadows = if scene.shadows(false) { self.shadows.as_ref() } else { None };
+        if !self.data.gouraud_slots.is_empty() {
+            let vis = |j: usize, p: Vec3, n: Vec3, ls: &phong_model::LightSample| match shadows {
+                None => true,
+                Some(m) => m.visibility(j, p, n, ls.l) >= 0.5,
+            };
+            vertex_colors(&self.data, view.rays.eye, &vis, &mut self.gouraud);
+        }
+        let threads = rayon::current_num_threads().max(1);
+        if self.scratch.len() < threads {
+            self.scratch.resize_with(threads, Default::default);
+        }
+        let tile_samples = (tiles.tile_w * tiles.tile_h) as usize;
+        let ctx = ShadeContext {
+            data: &self.data,
+            view: &view,
+            gouraud: &self.gouraud,
+            shadows,
+        };
+        let writer = ImageWriter {
+            ptr: target.pixels.as_mut_ptr(),
+            width: s.width as usize,
+            len: target.pixels.len(),
+        };
+        let (geometry, analytic, scratch, level) = (&self.geometry, &self.analytic, &self.scratch, self.level);
+        progress.start(tiles.count() as u64);
+        (0..tiles.count()).into_par_iter().for_each(|t| {
+            let slot = rayon::current_thread_index().unwrap_or(0) % scratch.len();
+            let mut guard = scratch[slot].lock().unwrap_or_else(|e| e.into_inner());
+            let sc = &mut *guard;
+            sc.depth.clear();
+            sc.depth.resize(tile_samples, 0.0);
+            sc.ids.clear();
+            sc.ids.resize(tile_samples, 0);
+            sc.colors.resize(tile_samples, Vec3::ZERO);
+            let rect = tiles.rect(t);
+            let n = (rect.width() * rect.height()) as usize;
+            let mut target = TileTarget {
+                rect,
+                depth: &mut sc.depth[..n],
+                ids: &mut sc.ids[..n],
+            };
+            let skip = std::env::var("PHONG_RASTER_SKIP").unwrap_or_default();
+            if !skip.contains("raster") {
+            analytic.draw(&view, t, &mut target);
+            draw_binned(&self.data, geometry, t, &mut target);
+            }
+            if !skip.contains("shade") {
+            shade_tile(level, &ctx, rect, &sc.ids[..n], &mut sc.colors[..n]);
+            }
+            resolve(grid, rect, &sc.colors[..n], &mut sc.row, &mut |x, y, px| {
+                // SAFETY: tile `t` writes only its own pixels, and each tile runs once.
+                unsafe { writer.write_row(x, y, px) }
+            });
+            progress.advance(1);
+        });
+        progress.finish();
+        if std::env::var_os("PHONG_RASTER_PROFILE").is_some() {
+            eprintln!("TMP geometry {:?} total {:?}", t_geo, t0.elapsed());
+            use std::sync::atomic::Ordering::Relaxed;
+            eprintln!("TMP tris {} box {} inside {}", crate::raster::TRIS.swap(0, Relaxed), crate::raster::BOX.swap(0, Relaxed), crate::raster::IN.swap(0, Relaxed));
+        }
+        self.stats.primary_rays = view.grid_w as u64 * view.grid_h as u64;
+        Ok(())
+    }
+
+    fn stats(&self) -> RenderStats {
+        self.stats
+    }
+}
+
+/// Draws tile `t`'s binned triangles, chunk by chunk, in scene order.
+fn draw_binned(data: &SceneData, geometry: &Geometry, t: usize, target: &mut TileTarget) {
+    let verts = &geometry.vertices;
+    for chunk in &geometry.chunks {
+        for &e in &chunk.bins[t] {
+            if e & CLIPPED != 0 {
+                let piece = &chunk.clipped[(e & !CLIPPED) as usize];
+                let id = data.id_of(Primitive::Triangle(piece.triangle));
+                draw_triangle(&piece.vertices, id, false, target);
+            } else {
+                let [a, b, c] = data.triangles[e as usize];
+                let v = [verts[a as usize], verts[b as usize], verts[c as usize]];
+                draw_triangle(&v, data.id_of(Primitive::Triangle(e)), false, target);
+            }
+        }
+    }
+}

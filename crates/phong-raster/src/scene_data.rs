@@ -1,0 +1,275 @@
+//! The scene as the rasterizer reads it, prepared once per scene: every mesh's vertices and
+//! triangles in flat world-space arrays (so one index names a triangle of any mesh), the
+//! analytic shapes, per-material flags and the Gouraud vertex slots.
+//!
+//! Primitive ids, written by the visibility pass and read by the shading pass, number
+//! triangles first, then spheres, then planes; 0 is "nothing here".
+
+use glam::{Vec2, Vec3};
+use phong_model::{
+    Material, Object, Plane, RenderError, Scene, ShadingMaterial, ShadingMode, Sphere,
+};
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// The most primitives a scene may have (ids and bin entries must fit in 31 bits).
+pub const MAX_PRIMITIVES: usize = (1 << 31) - 1;
+
+/// The id of a sample that no primitive covers.
+pub const NO_PRIMITIVE: u32 = 0;
+
+/// What the rasterizer keeps of one mesh.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshInfo {
+    /// The interpolation actually used: [`ShadingMode::Flat`] where the mesh has no normals.
+    pub shading: ShadingMode,
+    /// Two-sided lighting; one-sided meshes also have their back faces culled.
+    pub two_sided: bool,
+    /// Whether the mesh has texture coordinates.
+    pub has_uvs: bool,
+    /// The first global triangle index of the mesh.
+    pub first_triangle: u32,
+    /// For Gouraud meshes: the vertex-colour slot of each corner of each triangle (local index).
+    pub gouraud_corners: Vec<[u32; 3]>,
+}
+
+/// Bits of [`SceneData::triangle_info`] that hold the material index.
+pub const INFO_MATERIAL_MASK: u32 = (1 << 27) - 1;
+/// Set for a triangle of a two-sided mesh.
+pub const INFO_TWO_SIDED: u32 = 1 << 27;
+/// Set where the material has maps and the mesh texture coordinates (the lane needs a lookup).
+pub const INFO_TEXTURED: u32 = 1 << 28;
+/// Where the shading mode sits: 0 Phong, 1 flat, 2 Gouraud.
+pub const INFO_MODE_SHIFT: u32 = 29;
+/// [`INFO_MODE_SHIFT`] value of a Phong (interpolated normals) triangle.
+pub const MODE_PHONG: u32 = 0;
+/// … of a flat (face normal) triangle.
+pub const MODE_FLAT: u32 = 1;
+/// … of a Gouraud (vertex colours) triangle.
+pub const MODE_GOURAUD: u32 = 2;
+
+/// A vertex of a Gouraud mesh lit with one material: one colour per frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GouraudSlot {
+    /// Global vertex index.
+    pub vertex: u32,
+    /// Material index.
+    pub material: u32,
+    /// The mesh's two-sidedness.
+    pub two_sided: bool,
+    /// Whether the mesh has texture coordinates.
+    pub has_uvs: bool,
+}
+
+/// A decoded primitive id.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Primitive {
+    /// Global triangle index.
+    Triangle(u32),
+    /// Index into [`SceneData::spheres`].
+    Sphere(u32),
+    /// Index into [`SceneData::planes`].
+    Plane(u32),
+}
+
+/// The prepared scene.
+#[derive(Clone, Debug, Default)]
+pub struct SceneData {
+    /// The scene itself (lights, materials, camera, settings).
+    pub scene: Arc<Scene>,
+    /// All mesh vertex positions, world space.
+    pub positions: Vec<Vec3>,
+    /// Vertex normals aligned with `positions` (zero for meshes without normals).
+    pub normals: Vec<Vec3>,
+    /// Texture coordinates aligned with `positions` (zero for meshes without them).
+    pub uvs: Vec<Vec2>,
+    /// Every triangle, as global vertex indices.
+    pub triangles: Vec<[u32; 3]>,
+    /// The material of each triangle.
+    pub triangle_materials: Vec<u32>,
+    /// Per triangle, everything the shading pass needs in one word: material index
+    /// ([`INFO_MATERIAL_MASK`]), [`INFO_TWO_SIDED`], [`INFO_TEXTURED`] and the mode.
+    pub triangle_info: Vec<u32>,
+    /// The mesh of each triangle (index into `meshes`).
+    pub triangle_meshes: Vec<u32>,
+    /// Per mesh.
+    pub meshes: Vec<MeshInfo>,
+    /// The spheres, in scene order.
+    pub spheres: Vec<Sphere>,
+    /// The planes, in scene order.
+    pub planes: Vec<Plane>,
+    /// Whether each material has texture maps.
+    pub textured: Vec<bool>,
+    /// Each material's coefficients without its maps.
+    pub shading_materials: Vec<ShadingMaterial>,
+    /// The vertices (with their material) that Gouraud meshes light, one colour each.
+    pub gouraud_slots: Vec<GouraudSlot>,
+    /// World bounds of the bounded objects (spheres and meshes).
+    pub bounds: Option<(Vec3, Vec3)>,
+}
+
+fn invalid(what: String) -> RenderError {
+    RenderError::InvalidScene(what)
+}
+
+fn check_material(scene: &Scene, m: u32, whose: &str) -> Result<(), RenderError> {
+    if (m as usize) < scene.materials.len() {
+        Ok(())
+    } else {
+        Err(invalid(format!(
+            "{whose} uses material {m}, but the scene has {} materials",
+            scene.materials.len()
+        )))
+    }
+}
+
+impl SceneData {
+    /// Prepares `scene`, checking every index so that rendering never reads out of bounds.
+    pub fn new(scene: Arc<Scene>) -> Result<SceneData, RenderError> {
+        let mut d = SceneData {
+            textured: scene.materials.iter().map(Material::has_maps).collect(),
+            shading_materials: scene.materials.iter().map(Material::untextured).collect(),
+            ..SceneData::default()
+        };
+        let mut slots: HashMap<(u32, u32), u32> = HashMap::new();
+        for object in &scene.objects {
+            match object {
+                Object::Sphere(s) => {
+                    check_material(&scene, s.material, "a sphere")?;
+                    if !(s.radius > 0.0 && s.radius.is_finite() && s.center.is_finite()) {
+                        return Err(invalid(format!("a sphere has radius {}", s.radius)));
+                    }
+                    d.spheres.push(s.clone());
+                }
+                Object::Plane(p) => {
+                    check_material(&scene, p.material, "a plane")?;
+                    if !p.normal.is_normalized() || !p.point.is_finite() {
+                        return Err(invalid("a plane's normal is not unit length".into()));
+                    }
+                    d.planes.push(p.clone());
+                }
+                Object::Mesh(m) => d.add_mesh(&scene, m, &mut slots)?,
+            }
+        }
+        // Bin entries keep the top bit for clipped pieces, so triangle indices need 31 bits.
+        if d.triangles.len() + d.spheres.len() + d.planes.len() >= MAX_PRIMITIVES {
+            return Err(invalid(format!("more than {MAX_PRIMITIVES} primitives")));
+        }
+        d.bounds = scene.bounds();
+        d.scene = scene;
+        Ok(d)
+    }
+
+    fn add_mesh(
+        &mut self,
+        scene: &Scene,
+        m: &phong_model::Mesh,
+        slots: &mut HashMap<(u32, u32), u32>,
+    ) -> Result<(), RenderError> {
+        let n = m.positions.len();
+        let name = &m.name;
+        if m.has_normals() && m.normals.len() != n {
+            return Err(invalid(format!("mesh {name}: {} normals for {n} vertices", m.normals.len())));
+        }
+        if m.has_uvs() && m.uvs.len() != n {
+            return Err(invalid(format!("mesh {name}: {} uvs for {n} vertices", m.uvs.len())));
+        }
+        if m.triangle_materials.len() != m.triangles.len() {
+            return Err(invalid(format!("mesh {name}: materials do not match its triangles")));
+        }
+        let base = self.positions.len();
+        let base32 = u32::try_from(base + n).map_err(|_| invalid("too many vertices".into()))?;
+        let base32 = base32 - n as u32;
+        let shading = if m.has_normals() { m.shading } else { ShadingMode::Flat };
+        let mut info = MeshInfo {
+            shading,
+            two_sided: m.two_sided,
+            has_uvs: m.has_uvs(),
+            first_triangle: self.triangles.len() as u32,
+            gouraud_corners: Vec::new(),
+        };
+        let mesh_index = self.meshes.len() as u32;
+        for (t, (tri, &mat)) in m.triangles.iter().zip(&m.triangle_materials).enumerate() {
+            if tri.iter().any(|&i| i as usize >= n) {
+                return Err(invalid(format!("mesh {name}: triangle {t} indexes past its vertices")));
+            }
+            check_material(scene, mat, &format!("mesh {name}"))?;
+            if mat > INFO_MATERIAL_MASK {
+                return Err(invalid(format!("mesh {name}: more than 2^27 materials")));
+            }
+            let mode = match shading {
+                ShadingMode::Phong => MODE_PHONG,
+                ShadingMode::Flat => MODE_FLAT,
+                ShadingMode::Gouraud => MODE_GOURAUD,
+            };
+            let textured = m.has_uvs() && scene.materials[mat as usize].has_maps();
+            self.triangle_info.push(
+                mat | (mode << INFO_MODE_SHIFT)
+                    | if m.two_sided { INFO_TWO_SIDED } else { 0 }
+                    | if textured { INFO_TEXTURED } else { 0 },
+            );
+            self.triangles.push(tri.map(|i| i + base32));
+            self.triangle_materials.push(mat);
+            self.triangle_meshes.push(mesh_index);
+            if shading == ShadingMode::Gouraud {
+                let corners = tri.map(|i| {
+                    let key = (i + base32, mat);
+                    let next = self.gouraud_slots.len() as u32;
+                    *slots.entry(key).or_insert_with(|| {
+                        self.gouraud_slots.push(GouraudSlot {
+                            vertex: key.0,
+                            material: key.1,
+                            two_sided: m.two_sided,
+                            has_uvs: m.has_uvs(),
+                        });
+                        next
+                    })
+                });
+                info.gouraud_corners.push(corners);
+            }
+        }
+        self.positions.extend_from_slice(&m.positions);
+        if m.has_normals() {
+            self.normals.extend_from_slice(&m.normals);
+        } else {
+            self.normals.resize(base + n, Vec3::ZERO);
+        }
+        if m.has_uvs() {
+            self.uvs.extend_from_slice(&m.uvs);
+        } else {
+            self.uvs.resize(base + n, Vec2::ZERO);
+        }
+        self.meshes.push(info);
+        Ok(())
+    }
+
+    /// The number of triangles.
+    pub fn triangle_count(&self) -> u32 {
+        self.triangles.len() as u32
+    }
+
+    /// The id the visibility pass writes for a primitive.
+    #[inline]
+    pub fn id_of(&self, p: Primitive) -> u32 {
+        let t = self.triangles.len() as u32;
+        let s = self.spheres.len() as u32;
+        match p {
+            Primitive::Triangle(i) => 1 + i,
+            Primitive::Sphere(i) => 1 + t + i,
+            Primitive::Plane(i) => 1 + t + s + i,
+        }
+    }
+
+    /// The primitive an id names, or `None` for [`NO_PRIMITIVE`].
+    #[inline]
+    pub fn primitive(&self, id: u32) -> Option<Primitive> {
+        let t = self.triangles.len() as u32;
+        let s = self.spheres.len() as u32;
+        match id {
+            NO_PRIMITIVE => None,
+            i if i <= t => Some(Primitive::Triangle(i - 1)),
+            i if i <= t + s => Some(Primitive::Sphere(i - 1 - t)),
+            i => Some(Primitive::Plane(i - 1 - t - s)),
+        }
+    }
+}

@@ -1,0 +1,310 @@
+//! The SIMD twin of [`phong_model::shade`]: the same formula on eight points at once, term for
+//! term and in the same order, for every light type.
+//!
+//! ```text
+//! I = ke + Σ_ambient ka ⊙ La
+//!        + Σ_lights att · spot · ( ka ⊙ La_j + V_j · ( kd ⊙ Ld_j · max(0, n·l) + ks ⊙ Ls_j · S ) )
+//! ```
+//!
+//! Where the scalar code skips a light for a point (`att·spot ≤ 0`, a back face, `n·l ≤ 0`),
+//! this code adds a masked 0 instead, and skips the light only when no lane needs it. Nothing is
+//! approximated: `pow` is [`crate::simd::math::pow0`], vectors are normalized with a real square
+//! root and division. The differences from the scalar function are `f32` rounding (fused
+//! multiply-adds, one division for both `1/d` and the attenuation, sums regrouped), bounded by
+//! `tests/simd_shade.rs`.
+
+use crate::simd::math::pow0;
+use crate::simd::portable::Portable;
+use crate::simd::{LaneMask, Lanes, Level, LANES, V3};
+use phong_model::{Attenuation, Light, SpecularModel};
+
+/// Eight shading points in structure-of-arrays form (arrays, for callers and tests that
+/// fill lanes one by one; [`Points8::geometry`] and [`Points8::material`] load them).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Points8 {
+    /// `p`, world space, `[x, y, z]` of the eight points.
+    pub position: [[f32; LANES]; 3],
+    /// `n` as the surface defines it (unit; flipped towards the viewer here where two-sided).
+    pub normal: [[f32; LANES]; 3],
+    /// `v`, unit, from p towards the eye.
+    pub view: [[f32; LANES]; 3],
+    /// Two-sided lighting per point.
+    pub two_sided: [bool; LANES],
+    /// `ka`.
+    pub ambient: [[f32; LANES]; 3],
+    /// `kd`.
+    pub diffuse: [[f32; LANES]; 3],
+    /// `ks`.
+    pub specular: [[f32; LANES]; 3],
+    /// `ke`.
+    pub emission: [[f32; LANES]; 3],
+    /// `α`.
+    pub shininess: [f32; LANES],
+}
+
+/// The geometry of eight points: position, surface normal, view vector, sidedness.
+#[derive(Clone, Copy)]
+pub struct Geom8<V: Lanes> {
+    /// `p`.
+    pub p: V3<V>,
+    /// `n` as the surface defines it, unit.
+    pub n: V3<V>,
+    /// `v`, unit.
+    pub v: V3<V>,
+    /// Two-sided lighting.
+    pub two_sided: V::Mask,
+}
+
+/// The material coefficients of eight points.
+#[derive(Clone, Copy)]
+pub struct Mat8<V: Lanes> {
+    /// `ka`.
+    pub ka: V3<V>,
+    /// `kd`.
+    pub kd: V3<V>,
+    /// `ks`.
+    pub ks: V3<V>,
+    /// `ke`.
+    pub ke: V3<V>,
+    /// `α`.
+    pub alpha: V,
+}
+
+impl<V: Lanes> Mat8<V> {
+    /// The same material in every lane.
+    #[inline(always)]
+    pub fn splat(m: &phong_model::ShadingMaterial) -> Self {
+        Mat8 {
+            ka: V3::splat(m.ambient),
+            kd: V3::splat(m.diffuse),
+            ks: V3::splat(m.specular),
+            ke: V3::splat(m.emission),
+            alpha: V::splat(m.shininess),
+        }
+    }
+}
+
+impl Points8 {
+    /// The geometry lanes.
+    #[inline(always)]
+    pub fn geometry<V: Lanes>(&self) -> Geom8<V> {
+        Geom8 {
+            p: V3::load(&self.position),
+            n: V3::load(&self.normal),
+            v: V3::load(&self.view),
+            two_sided: V::Mask::from_bools(self.two_sided),
+        }
+    }
+
+    /// The material lanes.
+    #[inline(always)]
+    pub fn material<V: Lanes>(&self) -> Mat8<V> {
+        Mat8 {
+            ka: V3::load(&self.ambient),
+            kd: V3::load(&self.diffuse),
+            ks: V3::load(&self.specular),
+            ke: V3::load(&self.emission),
+            alpha: V::load(&self.shininess),
+        }
+    }
+}
+
+/// `d` and `(a + b·d + c·d²)⁻¹·window` and `1/d` for the distances `d = √d2`, with one
+/// division: `r = 1/(d·q)` gives both `1/d = r·q` and `1/q = r·d`.
+#[inline(always)]
+fn distance_terms<V: Lanes>(att: &Attenuation, d2: V) -> (V, V) {
+    let [a, b, c] = att.coefficients;
+    let d = d2.sqrt();
+    let q = (V::splat(c).mul_add(d, V::splat(b))).mul_add(d, V::splat(a));
+    let r = V::splat(1.0) / (d * q);
+    let inv_d = r * q;
+    let mut f = r * d;
+    if let Some(range) = att.range {
+        let ratio = d * V::splat(1.0 / range);
+        let ratio2 = ratio * ratio;
+        let window = (V::splat(1.0) - ratio2 * ratio2)
+            .max(V::splat(0.0))
+            .min(V::splat(1.0));
+        f = f * (window * window);
+    }
+    (inv_d, f)
+}
+
+/// Evaluates the formula at eight points.
+///
+/// `visible(j, n, l, lit)` is `V_j` for light `j` per lane, in `[0, 1]` (shadow maps filter it,
+/// so it may be fractional): asked only when `lit` (front face, `n·l > 0`, `att·spot > 0`) has a
+/// lane, and read only in those lanes; `n` is the normal turned towards the viewer. Return
+/// `V::splat(1.0)` for local illumination.
+///
+/// The sums run over lights in order, as the scalar code's do, but collect the light colours
+/// first and multiply by the material once (`kd ⊙ Σ w_j·Ld_j` for `Σ kd ⊙ w_j·Ld_j`), and
+/// `r·v` is `2(n·l)(n·v) − l·v`: equal in exact arithmetic, different in the last bits.
+#[inline(always)]
+pub fn shade8<V: Lanes>(
+    g: &Geom8<V>,
+    m: &Mat8<V>,
+    lights: &[Light],
+    model: SpecularModel,
+    visible: &mut impl FnMut(usize, &V3<V>, &V3<V>, V::Mask) -> V,
+) -> V3<V> {
+    let zero = V::splat(0.0);
+    let black = V3::splat(glam::Vec3::ZERO);
+    let (p, v) = (g.p, g.v);
+    // facing_normal: flip where n·v < 0 on a two-sided surface; a one-sided back face is not lit.
+    let raw_ndv = g.n.dot(v);
+    let back = raw_ndv.lt(zero);
+    let flip = back & g.two_sided;
+    let n = V3::select(flip, g.n.neg(), g.n);
+    let n_dot_v = V::select(flip, -raw_ndv, raw_ndv);
+    let front = !(back & !g.two_sided);
+    let has_spec = !(m.ks.x.eq(zero) & m.ks.y.eq(zero) & m.ks.z.eq(zero));
+    let any_spec = has_spec.any();
+    let mut ambient = black;
+    let mut diffuse = black;
+    let mut specular = black;
+    for (j, light) in lights.iter().enumerate() {
+        let (l, factor) = match light {
+            Light::Ambient(a) => {
+                ambient = ambient.add(V3::splat(a.color));
+                continue;
+            }
+            Light::Directional(d) => (V3::splat(-d.direction), V::splat(1.0)),
+            Light::Point(pt) => {
+                let to = V3::splat(pt.position).sub(p);
+                let (inv_d, f) = distance_terms(&pt.attenuation, to.dot(to));
+                (to.scale(inv_d), f)
+            }
+            Light::Spot(s) => {
+                let to = V3::splat(s.position).sub(p);
+                let (inv_d, f) = distance_terms(&s.attenuation, to.dot(to));
+                let l = to.scale(inv_d);
+                let cos_gamma = -l.dot(V3::splat(s.direction));
+                let inside = !cos_gamma.lt(V::splat(s.cone.cos_cutoff));
+                if !inside.any() {
+                    continue;
+                }
+                let mut spot = if s.cone.exponent == 0.0 {
+                    V::splat(1.0)
+                } else {
+                    pow0(cos_gamma.max(zero), V::splat(s.cone.exponent))
+                };
+                if let Some(cos_inner) = s.cone.cos_inner {
+                    spot = spot * smoothstep8(s.cone.cos_cutoff, cos_inner, cos_gamma);
+                }
+                (l, V::select(inside, spot * f, zero))
+            }
+        };
+        // `factor > 0` is false for NaN too (a light exactly at p), as in the scalar code.
+        let reached = factor.gt(zero);
+        if !reached.any() {
+            continue;
+        }
+        let (ld, ls, la) = light.colors();
+        if la != glam::Vec3::ZERO {
+            let f = V::select(reached, factor, zero);
+            ambient = ambient.add(V3::splat(la).scale(f));
+        }
+        let n_dot_l = n.dot(l);
+        let lit = reached & front & n_dot_l.gt(zero);
+        if !lit.any() {
+            continue;
+        }
+        let vis = visible(j, &n, &l, lit);
+        let lit = lit & vis.gt(zero);
+        if !lit.any() {
+            continue;
+        }
+        let fv = factor * vis;
+        let dw = V::select(lit, fv * n_dot_l, zero);
+        diffuse = V3::splat(ld).mul_add_scalar(dw, diffuse);
+        if any_spec {
+            let cos = match model {
+                SpecularModel::Phong => {
+                    let two_ndl = n_dot_l + n_dot_l;
+                    two_ndl.mul_add(n_dot_v, -l.dot(v))
+                }
+                SpecularModel::Blinn => {
+                    let h = l.add(v);
+                    (n_dot_l + n_dot_v) / h.dot(h).sqrt()
+                }
+            };
+            let spec_lanes = lit & has_spec & cos.gt(zero);
+            // Most groups of eight see a given light's highlight in no lane: skip the power.
+            // (`α = 0` makes S = 1 even where r·v ≤ 0: 0⁰ = 1.)
+            let zero_alpha = m.alpha.eq(zero);
+            let spec_lanes = spec_lanes | (lit & has_spec & zero_alpha);
+            if spec_lanes.any() {
+                let s = pow0(cos.max(zero), m.alpha);
+                let sw = V::select(spec_lanes, fv * s, zero);
+                specular = V3::splat(ls).mul_add_scalar(sw, specular);
+            }
+        }
+    }
+    m.ke.add(m.ka.mul(ambient))
+        .add(m.kd.mul(diffuse))
+        .add(m.ks.mul(specular))
+}
+
+/// [`shade8`] on the best lanes this CPU has (AVX2+FMA, else portable), as arrays of the
+/// red, green and blue of the eight points.
+pub fn shade_points(pts: &Points8, lights: &[Light], model: SpecularModel) -> [[f32; LANES]; 3] {
+    shade_points_at(Level::detect(), pts, lights, model)
+}
+
+/// [`shade8`] on the lanes of `level` (falling back to portable where `level` is not
+/// available on this CPU).
+pub fn shade_points_at(
+    level: Level,
+    pts: &Points8,
+    lights: &[Light],
+    model: SpecularModel,
+) -> [[f32; LANES]; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if level == Level::Avx2 && Level::detect() == Level::Avx2 {
+        // SAFETY: AVX2 and FMA were just detected.
+        return unsafe { shade_points_avx2(pts, lights, model) };
+    }
+    let _ = level;
+    let (g, m) = (pts.geometry::<Portable>(), pts.material::<Portable>());
+    let c = shade8::<Portable>(&g, &m, lights, model, &mut |_, _, _, _| Portable::splat(1.0));
+    [c.x.to_array(), c.y.to_array(), c.z.to_array()]
+}
+
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn shade_points_avx2(pts: &Points8, lights: &[Light], model: SpecularModel) -> [[f32; LANES]; 3] {
+    use crate::simd::avx2::Avx;
+    let (g, m) = (pts.geometry::<Avx>(), pts.material::<Avx>());
+    let c = shade8::<Avx>(&g, &m, lights, model, &mut |_, _, _, _| Avx::splat(1.0));
+    [c.x.to_array(), c.y.to_array(), c.z.to_array()]
+}
+
+/// GLSL's smoothstep on lanes, as [`phong_model::light::smoothstep`] computes it.
+#[inline(always)]
+fn smoothstep8<V: Lanes>(edge0: f32, edge1: f32, x: V) -> V {
+    let t = ((x - V::splat(edge0)) / V::splat(edge1 - edge0))
+        .max(V::splat(0.0))
+        .min(V::splat(1.0));
+    t * t * (V::splat(3.0) - V::splat(2.0) * t)
+}
+
+/// Keeps the scalar helper in view: the SIMD smoothstep above must equal it lane by lane.
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use phong_model::light::smoothstep;
+
+    /// The soft spot edge agrees with the model's scalar smoothstep at a few cosines, exactly
+    /// (same operations in the same order).
+    #[test]
+    fn smoothstep_matches_scalar() {
+        let (e0, e1) = (0.8f32, 0.9f32);
+        for x in [0.7f32, 0.8, 0.83, 0.85, 0.899, 0.95] {
+            let got = smoothstep8(e0, e1, Portable::splat(x)).0[0];
+            assert_eq!(got, smoothstep(e0, e1, x), "x = {x}");
+        }
+    }
+}

@@ -1,0 +1,141 @@
+//! The shading pass of a tile: every sample's surface is rebuilt from its primitive id
+//! ([`crate::surface`]), eight samples of a row at a time are lit by [`crate::shade8`] (so each
+//! visible sample is shaded exactly once, however much overdraw the visibility pass had), and
+//! the tile's pixels are resolved from their samples.
+//!
+//! The lighting runs on AVX2+FMA when the CPU has them ([`Level::Avx2`]) and on the portable
+//! lanes otherwise; the choice is made once, when the rasterizer is created.
+
+use crate::aa::SampleGrid;
+use crate::scene_data::{SceneData, NO_PRIMITIVE};
+use crate::shade8::shade8;
+use crate::shadow::ShadowMaps;
+use crate::simd::portable::Portable;
+use crate::simd::{Lanes, Level, LANES, V3};
+use crate::surface8::{surfaces8, Gather};
+use crate::tiles::TileRect;
+use crate::view::View;
+use glam::Vec3;
+
+/// What every tile of a frame shades with.
+pub struct ShadeContext<'a> {
+    /// The scene.
+    pub data: &'a SceneData,
+    /// The frame's camera.
+    pub view: &'a View,
+    /// This frame's Gouraud vertex colours.
+    pub gouraud: &'a [Vec3],
+    /// Shadow maps, when shadows are on.
+    pub shadows: Option<&'a ShadowMaps>,
+}
+
+/// Shades the samples of `rect` whose primitive ids are `ids` into `out` (both row-major over
+/// the rectangle).
+pub fn shade_tile(level: Level, ctx: &ShadeContext, rect: TileRect, ids: &[u32], out: &mut [Vec3]) {
+    match level {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: `Level::Avx2` is only ever produced by `Level::detect` after
+        // `is_x86_feature_detected!` confirmed AVX2 and FMA.
+        Level::Avx2 => unsafe { shade_tile_avx2(ctx, rect, ids, out) },
+        _ => shade_tile_lanes::<Portable>(ctx, rect, ids, out),
+    }
+}
+
+/// [`shade_tile_lanes`] compiled for AVX2+FMA.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn shade_tile_avx2(ctx: &ShadeContext, rect: TileRect, ids: &[u32], out: &mut [Vec3]) {
+    shade_tile_lanes::<crate::simd::avx2::Avx>(ctx, rect, ids, out)
+}
+
+#[inline(always)]
+fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, ids: &[u32], out: &mut [Vec3]) {
+    let scene = &ctx.data.scene;
+    let w = rect.width() as usize;
+    let mut gather = Gather::default();
+    for j in 0..rect.height() as usize {
+        let mut i = 0;
+        while i < w {
+            let n = (w - i).min(LANES);
+            let base = j * w + i;
+            let row = &mut out[base..base + n];
+            let lane_ids = &ids[base..base + n];
+            if lane_ids.iter().all(|&id| id == NO_PRIMITIVE) {
+                row.fill(scene.settings.background);
+                i += LANES;
+                continue;
+            }
+            let (sx, sy) = (rect.x0 + i as u32, rect.y0 + j as u32);
+            let s = surfaces8::<V>(ctx.data, ctx.view, ctx.gouraud, lane_ids, sx, sy, &mut gather);
+            if s.lit.iter().any(|&b| b) {
+                let c = shade8::<V>(
+                    &s.geom,
+                    &s.mat,
+                    &scene.lights,
+                    scene.settings.specular,
+                    &mut |light, nrm, l, mask| match ctx.shadows {
+                        None => V::splat(1.0),
+                        Some(sh) => sh.visibility_lanes::<V>(light, &s.geom, nrm, l, mask),
+                    },
+                );
+                let (r, g, b) = (c.x.to_array(), c.y.to_array(), c.z.to_array());
+                for lane in 0..n {
+                    row[lane] = if s.lit[lane] {
+                        Vec3::new(r[lane], g[lane], b[lane])
+                    } else {
+                        s.fixed[lane]
+                    };
+                }
+            } else {
+                row.copy_from_slice(&s.fixed[..n]);
+            }
+            i += LANES;
+        }
+    }
+}
+
+/// Averages each pixel's `a × b` samples of tile `rect` (colours row-major over it) and hands
+/// every resolved row to `write(x, y, pixels)` in output pixel coordinates.
+pub fn resolve(
+    grid: SampleGrid,
+    rect: TileRect,
+    colors: &[Vec3],
+    row_buf: &mut Vec<Vec3>,
+    write: &mut impl FnMut(u32, u32, &[Vec3]),
+) {
+    let w = rect.width() as usize;
+    let (a, b) = (grid.a as usize, grid.b as usize);
+    let px0 = rect.x0 / grid.a;
+    let py0 = rect.y0 / grid.b;
+    let pw = w / a;
+    if a == 1 && b == 1 {
+        for y in 0..rect.height() as usize {
+            write(px0, py0 + y as u32, &colors[y * w..(y + 1) * w]);
+        }
+        return;
+    }
+    let inv = 1.0 / (a * b) as f32;
+    for y in 0..rect.height() as usize / b {
+        row_buf.clear();
+        for x in 0..pw {
+            let mut sum = Vec3::ZERO;
+            for sy in 0..b {
+                let base = (y * b + sy) * w + x * a;
+                for c in &colors[base..base + a] {
+                    sum += *c;
+                }
+            }
+            row_buf.push(sum * inv);
+        }
+        write(px0, py0 + y as u32, row_buf);
+    }
+}
+
+/// The lanes `l` and normals `n` of [`shade8`]'s visibility callback as arrays (for the
+/// per-lane shadow lookups).
+pub fn lanes_of<V: Lanes>(v: &V3<V>) -> [[f32; LANES]; 3] {
+    [v.x.to_array(), v.y.to_array(), v.z.to_array()]
+}

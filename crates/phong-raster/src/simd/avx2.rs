@@ -1,0 +1,197 @@
+//! The AVX2+FMA [`Lanes`]: one `__m256` register.
+//!
+//! # Safety
+//! Every method executes AVX, AVX2 or FMA instructions. A value of [`Avx`] is only ever made
+//! inside code reached through an `#[target_feature(enable = "avx2,fma")]` function that is
+//! called after `is_x86_feature_detected!` confirmed both features (see
+//! [`crate::shading::shade_tile`]): the type is private to the crate and that is the one place
+//! it is instantiated. The methods are `#[inline(always)]` so that, inlined there, the
+//! intrinsics compile to single instructions.
+
+use super::{LaneMask, Lanes, LANES};
+use std::arch::x86_64::*;
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+/// Eight lanes in a `ymm` register.
+#[derive(Clone, Copy, Debug)]
+pub struct Avx(__m256);
+
+/// A lane mask in a `ymm` register (all bits set for true).
+#[derive(Clone, Copy, Debug)]
+pub struct AvxMask(__m256);
+
+/// Mantissa bits of an `f32`.
+const MANTISSA_MASK: i32 = 0x007f_ffff;
+/// The exponent bits of 1.0.
+const ONE_BITS: i32 = 0x3f80_0000;
+/// The exponent bias of `f32`.
+const EXPONENT_BIAS: i32 = 127;
+/// Bits of the mantissa field.
+const MANTISSA_BITS: i32 = 23;
+
+macro_rules! binary {
+    ($tr:ident, $f:ident, $intr:ident) => {
+        impl $tr for Avx {
+            type Output = Avx;
+            #[inline(always)]
+            fn $f(self, o: Avx) -> Avx {
+                // SAFETY: see the module documentation.
+                Avx(unsafe { $intr(self.0, o.0) })
+            }
+        }
+    };
+}
+binary!(Add, add, _mm256_add_ps);
+binary!(Sub, sub, _mm256_sub_ps);
+binary!(Mul, mul, _mm256_mul_ps);
+binary!(Div, div, _mm256_div_ps);
+
+impl Neg for Avx {
+    type Output = Avx;
+    #[inline(always)]
+    fn neg(self) -> Avx {
+        // SAFETY: see the module documentation. Flipping the sign bit is exact negation.
+        Avx(unsafe { _mm256_xor_ps(self.0, _mm256_set1_ps(-0.0)) })
+    }
+}
+
+impl BitAnd for AvxMask {
+    type Output = AvxMask;
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        // SAFETY: see the module documentation.
+        AvxMask(unsafe { _mm256_and_ps(self.0, o.0) })
+    }
+}
+
+impl BitOr for AvxMask {
+    type Output = AvxMask;
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        // SAFETY: see the module documentation.
+        AvxMask(unsafe { _mm256_or_ps(self.0, o.0) })
+    }
+}
+
+impl Not for AvxMask {
+    type Output = AvxMask;
+    #[inline(always)]
+    fn not(self) -> Self {
+        // SAFETY: see the module documentation.
+        AvxMask(unsafe { _mm256_xor_ps(self.0, _mm256_castsi256_ps(_mm256_set1_epi32(-1))) })
+    }
+}
+
+impl LaneMask for AvxMask {
+    #[inline(always)]
+    fn any(self) -> bool {
+        // SAFETY: see the module documentation.
+        unsafe { _mm256_movemask_ps(self.0) != 0 }
+    }
+    #[inline(always)]
+    fn from_bools(b: [bool; LANES]) -> Self {
+        let m = b.map(|x| if x { -1i32 } else { 0 });
+        // SAFETY: see the module documentation; the array is 32 bytes, read unaligned.
+        AvxMask(unsafe { _mm256_castsi256_ps(_mm256_loadu_si256(m.as_ptr().cast())) })
+    }
+    #[inline(always)]
+    fn to_bools(self) -> [bool; LANES] {
+        // SAFETY: see the module documentation.
+        let bits = unsafe { _mm256_movemask_ps(self.0) };
+        std::array::from_fn(|i| bits & (1 << i) != 0)
+    }
+}
+
+impl Lanes for Avx {
+    type Mask = AvxMask;
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        // SAFETY: see the module documentation.
+        Avx(unsafe { _mm256_set1_ps(x) })
+    }
+    #[inline(always)]
+    fn load(a: &[f32; LANES]) -> Self {
+        // SAFETY: see the module documentation; `a` is 8 floats, read unaligned.
+        Avx(unsafe { _mm256_loadu_ps(a.as_ptr()) })
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; LANES] {
+        let mut a = [0.0; LANES];
+        // SAFETY: see the module documentation; `a` has room for 8 floats.
+        unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
+        a
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        // SAFETY: see the module documentation.
+        Avx(unsafe { _mm256_fmadd_ps(self.0, b.0, c.0) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        // SAFETY: see the module documentation.
+        Avx(unsafe { _mm256_sqrt_ps(self.0) })
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        // SAFETY: see the module documentation. `maxps` returns its second operand when
+        // either is NaN: exactly `if a > b { a } else { b }`.
+        Avx(unsafe { _mm256_max_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        // SAFETY: see the module documentation.
+        Avx(unsafe { _mm256_min_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> AvxMask {
+        // SAFETY: see the module documentation.
+        AvxMask(unsafe { _mm256_cmp_ps::<_CMP_LT_OQ>(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> AvxMask {
+        // SAFETY: see the module documentation.
+        AvxMask(unsafe { _mm256_cmp_ps::<_CMP_GT_OQ>(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> AvxMask {
+        // SAFETY: see the module documentation.
+        AvxMask(unsafe { _mm256_cmp_ps::<_CMP_EQ_OQ>(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn select(m: AvxMask, a: Self, b: Self) -> Self {
+        // SAFETY: see the module documentation. `blendv` takes the second source where the
+        // mask's sign bit is set.
+        Avx(unsafe { _mm256_blendv_ps(b.0, a.0, m.0) })
+    }
+    #[inline(always)]
+    fn round(self) -> Self {
+        // SAFETY: see the module documentation.
+        Avx(unsafe { _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0) })
+    }
+    #[inline(always)]
+    fn split_exponent(self) -> (Self, Self) {
+        // SAFETY: see the module documentation.
+        unsafe {
+            let bits = _mm256_castps_si256(self.0);
+            let biased = _mm256_srli_epi32::<MANTISSA_BITS>(bits);
+            let e = _mm256_cvtepi32_ps(_mm256_sub_epi32(biased, _mm256_set1_epi32(EXPONENT_BIAS)));
+            let m = _mm256_or_si256(
+                _mm256_and_si256(bits, _mm256_set1_epi32(MANTISSA_MASK)),
+                _mm256_set1_epi32(ONE_BITS),
+            );
+            (Avx(e), Avx(_mm256_castsi256_ps(m)))
+        }
+    }
+    #[inline(always)]
+    fn scale_pow2(self, n: Self) -> Self {
+        // SAFETY: see the module documentation.
+        unsafe {
+            let ni = _mm256_cvtps_epi32(n.0);
+            let bits = _mm256_slli_epi32::<MANTISSA_BITS>(_mm256_add_epi32(
+                ni,
+                _mm256_set1_epi32(EXPONENT_BIAS),
+            ));
+            Avx(_mm256_mul_ps(self.0, _mm256_castsi256_ps(bits)))
+        }
+    }
+}

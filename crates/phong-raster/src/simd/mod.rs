@@ -1,0 +1,207 @@
+//! Eight-lane `f32` vectors for the shading pass: one trait ([`Lanes`]) with two implementations,
+//! AVX2+FMA ([`avx2::Avx`], chosen at run time when the CPU has both) and a portable one
+//! ([`portable::Portable`], plain arrays, for every other CPU), plus the transcendental
+//! functions the formula needs ([`math`]).
+//!
+//! The shading code is written once, generic over [`Lanes`], and instantiated twice: inside an
+//! `#[target_feature(enable = "avx2,fma")]` entry point (see [`crate::shading`]) and as plain
+//! code. Every operation of the trait is IEEE-exact in both (`+ − × ÷ √`, fused multiply-add,
+//! compare, select), so the two agree to the last bit except where the portable fused
+//! multiply-add is not fused (see [`portable`]).
+
+pub mod math;
+pub mod portable;
+
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod avx2;
+
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+/// Which implementation of [`Lanes`] this CPU runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Level {
+    /// AVX2 and FMA, 256-bit registers.
+    Avx2,
+    /// Plain arrays.
+    Portable,
+}
+
+impl Level {
+    /// The best level this CPU supports.
+    pub fn detect() -> Level {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+                return Level::Avx2;
+            }
+        }
+        Level::Portable
+    }
+}
+
+/// The number of lanes: 8 pixels are shaded at a time.
+pub const LANES: usize = 8;
+
+/// A per-lane boolean, the result of a comparison.
+pub trait LaneMask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
+    /// Whether any lane is set.
+    fn any(self) -> bool;
+    /// The mask from eight booleans.
+    fn from_bools(b: [bool; LANES]) -> Self;
+    /// The mask as eight booleans.
+    fn to_bools(self) -> [bool; LANES];
+}
+
+/// Eight `f32` lanes with the operations the shading formula needs.
+///
+/// `max`/`min` follow the x86 rule (`if a > b { a } else { b }`): a NaN in `self` gives `other`,
+/// so `x.max(0)` turns NaN into 0 like `f32::max` does.
+pub trait Lanes:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// The comparison result type.
+    type Mask: LaneMask;
+    /// Every lane `x`.
+    fn splat(x: f32) -> Self;
+    /// The lanes from an array.
+    fn load(a: &[f32; LANES]) -> Self;
+    /// The lanes as an array.
+    fn to_array(self) -> [f32; LANES];
+    /// `self · b + c` (fused, one rounding, where the hardware has it).
+    fn mul_add(self, b: Self, c: Self) -> Self;
+    /// Square root, correctly rounded.
+    fn sqrt(self) -> Self;
+    /// `if self > other { self } else { other }`.
+    fn max(self, other: Self) -> Self;
+    /// `if self < other { self } else { other }`.
+    fn min(self, other: Self) -> Self;
+    /// `self < other` (false for NaN).
+    fn lt(self, other: Self) -> Self::Mask;
+    /// `self > other` (false for NaN).
+    fn gt(self, other: Self) -> Self::Mask;
+    /// `self == other`.
+    fn eq(self, other: Self) -> Self::Mask;
+    /// `if mask { a } else { b }` per lane.
+    fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
+    /// Rounds to the nearest integer, ties to even.
+    fn round(self) -> Self;
+    /// For positive normal `self`: `(e, m)` with `self = m · 2^e`, `m` in `[1, 2)`, `e` an
+    /// integer-valued float.
+    fn split_exponent(self) -> (Self, Self);
+    /// `self · 2^n` for integer-valued `n` in `[−126, 127]`.
+    fn scale_pow2(self, n: Self) -> Self;
+}
+
+/// A 3-vector of lanes (structure of arrays).
+#[derive(Clone, Copy)]
+pub struct V3<V> {
+    /// x of the eight vectors.
+    pub x: V,
+    /// y.
+    pub y: V,
+    /// z.
+    pub z: V,
+}
+
+impl<V: Lanes> V3<V> {
+    /// The same vector in every lane.
+    #[inline(always)]
+    pub fn splat(v: glam::Vec3) -> Self {
+        V3 {
+            x: V::splat(v.x),
+            y: V::splat(v.y),
+            z: V::splat(v.z),
+        }
+    }
+
+    /// From three arrays of components.
+    #[inline(always)]
+    pub fn load(a: &[[f32; LANES]; 3]) -> Self {
+        V3 {
+            x: V::load(&a[0]),
+            y: V::load(&a[1]),
+            z: V::load(&a[2]),
+        }
+    }
+
+    /// The dot product in glam's order, `(x·x' + y·y') + z·z'`.
+    #[inline(always)]
+    pub fn dot(self, o: Self) -> V {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// Component-wise sum.
+    #[inline(always)]
+    pub fn add(self, o: Self) -> Self {
+        V3 {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
+    }
+
+    /// Component-wise difference.
+    #[inline(always)]
+    pub fn sub(self, o: Self) -> Self {
+        V3 {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
+    }
+
+    /// Component-wise product (`⊙`).
+    #[inline(always)]
+    pub fn mul(self, o: Self) -> Self {
+        V3 {
+            x: self.x * o.x,
+            y: self.y * o.y,
+            z: self.z * o.z,
+        }
+    }
+
+    /// `self · s + acc` per component (fused where the lanes fuse).
+    #[inline(always)]
+    pub fn mul_add_scalar(self, s: V, acc: Self) -> Self {
+        V3 {
+            x: self.x.mul_add(s, acc.x),
+            y: self.y.mul_add(s, acc.y),
+            z: self.z.mul_add(s, acc.z),
+        }
+    }
+
+    /// Every component times `s`.
+    #[inline(always)]
+    pub fn scale(self, s: V) -> Self {
+        V3 {
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
+    }
+
+    /// Per-lane `if mask { a } else { b }`.
+    #[inline(always)]
+    pub fn select(mask: V::Mask, a: Self, b: Self) -> Self {
+        V3 {
+            x: V::select(mask, a.x, b.x),
+            y: V::select(mask, a.y, b.y),
+            z: V::select(mask, a.z, b.z),
+        }
+    }
+
+    /// Negated.
+    #[inline(always)]
+    pub fn neg(self) -> Self {
+        V3 {
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
+    }
+}

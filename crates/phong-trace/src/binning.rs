@@ -1,0 +1,343 @@
+//! Binned SAH (Wald 2007, "On fast construction of SAH-based bounding volume hierarchies"):
+//! primitives are sorted into bins by centroid along each axis, and the split between bins with
+//! the lowest surface-area cost wins. Also the in-place partition that applies a split.
+//!
+//! Everything here is exact and order-independent: bins merge by min/max and integer counts, so
+//! binning a range in parallel chunks gives the same split as binning it in one go.
+
+use glam::{Vec3A, Vec4};
+use rayon::prelude::*;
+
+/// The most bins per axis (large ranges).
+pub(crate) const BINS: usize = 32;
+
+/// The fewest bins per axis (small ranges get one bin per primitive, at least this many).
+const MIN_BINS: usize = 4;
+
+/// Ranges at least this long are binned in parallel chunks.
+const PARALLEL_BINNING: usize = 1 << 16;
+
+/// The chunk size of parallel binning.
+const BINNING_CHUNK: usize = 1 << 14;
+
+/// The cost of one node visit relative to one primitive test (the SAH's traversal constant).
+pub(crate) const TRAVERSAL_COST: f32 = 3.0;
+
+/// A box. Empty boxes have `lo = +∞`, `hi = −∞`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Aabb {
+    /// Lower corner.
+    pub lo: Vec3A,
+    /// Upper corner.
+    pub hi: Vec3A,
+}
+
+impl Aabb {
+    /// The empty box.
+    pub const EMPTY: Aabb = Aabb {
+        lo: Vec3A::INFINITY,
+        hi: Vec3A::NEG_INFINITY,
+    };
+
+    /// Grows to contain `(lo, hi)`.
+    #[inline(always)]
+    pub fn grow(&mut self, lo: Vec3A, hi: Vec3A) {
+        self.lo = self.lo.min(lo);
+        self.hi = self.hi.max(hi);
+    }
+
+    /// Grows to contain the point `p`.
+    #[inline(always)]
+    pub fn grow_point(&mut self, p: Vec3A) {
+        self.grow(p, p);
+    }
+
+    /// The union.
+    #[inline(always)]
+    pub fn union(&self, o: &Aabb) -> Aabb {
+        Aabb {
+            lo: self.lo.min(o.lo),
+            hi: self.hi.max(o.hi),
+        }
+    }
+
+    /// Half the surface area (the SAH only compares ratios); 0 for an empty box.
+    #[inline]
+    pub fn half_area(&self) -> f32 {
+        let e = (self.hi - self.lo).max(Vec3A::ZERO);
+        e.x * e.y + e.y * e.z + e.z * e.x
+    }
+}
+
+/// A primitive during the build: its box, with its id in the `w` lane of `lo`. 32 bytes, so
+/// partitioning moves two aligned 16-byte loads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub(crate) struct BuildPrim {
+    /// Lower corner; `w` holds the primitive id's bits.
+    pub lo: Vec4,
+    /// Upper corner; `w` unused.
+    pub hi: Vec4,
+}
+
+impl BuildPrim {
+    /// A primitive with id `id` and box `(lo, hi)`.
+    pub fn new(id: u32, lo: [f32; 3], hi: [f32; 3]) -> Self {
+        BuildPrim {
+            lo: Vec4::new(lo[0], lo[1], lo[2], f32::from_bits(id)),
+            hi: Vec4::new(hi[0], hi[1], hi[2], 0.0),
+        }
+    }
+    /// The id.
+    #[inline(always)]
+    pub fn id(&self) -> u32 {
+        self.lo.w.to_bits()
+    }
+    /// Lower corner.
+    #[inline(always)]
+    pub fn lo(&self) -> Vec3A {
+        Vec3A::from_vec4(self.lo)
+    }
+    /// Upper corner.
+    #[inline(always)]
+    pub fn hi(&self) -> Vec3A {
+        Vec3A::from_vec4(self.hi)
+    }
+    /// Twice the centroid (`lo + hi`: the halving changes no comparison).
+    #[inline(always)]
+    pub fn centroid2(&self) -> Vec3A {
+        self.lo() + self.hi()
+    }
+}
+
+/// The bounds of a range of primitives and of their (doubled) centroids.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct RangeBounds {
+    /// The union of the primitive boxes.
+    pub bounds: Aabb,
+    /// The box of the doubled centroids.
+    pub centroids: Aabb,
+}
+
+impl RangeBounds {
+    /// Nothing yet.
+    pub const EMPTY: RangeBounds = RangeBounds {
+        bounds: Aabb::EMPTY,
+        centroids: Aabb::EMPTY,
+    };
+
+    /// Adds one primitive.
+    #[inline(always)]
+    pub fn add(&mut self, p: &BuildPrim) {
+        self.bounds.grow(p.lo(), p.hi());
+        self.centroids.grow_point(p.centroid2());
+    }
+
+    /// The bounds of `prims`.
+    pub fn of(prims: &[BuildPrim]) -> RangeBounds {
+        let mut r = RangeBounds::EMPTY;
+        prims.iter().for_each(|p| r.add(p));
+        r
+    }
+}
+
+/// Maps doubled centroids to bins: `bin = ⌊(c − origin) · scale⌋`, clamped.
+#[derive(Clone, Copy, Debug)]
+struct BinMap {
+    origin: Vec3A,
+    scale: Vec3A,
+    count: usize,
+}
+
+impl BinMap {
+    fn new(centroids: &Aabb, prims: usize) -> BinMap {
+        // Binning cost grows with the bin count; a few primitives need no more bins than they are.
+        let count = prims.clamp(MIN_BINS, BINS);
+        let extent = centroids.hi - centroids.lo;
+        // Just under `count`, so the largest centroid lands in the last bin, not past it.
+        let scale = Vec3A::select(
+            extent.cmpgt(Vec3A::ZERO),
+            Vec3A::splat(count as f32 * (1.0 - 1e-6)) / extent,
+            Vec3A::ZERO,
+        );
+        BinMap {
+            origin: centroids.lo,
+            scale,
+            count,
+        }
+    }
+
+    #[inline(always)]
+    fn bins(&self, c: Vec3A) -> [usize; 3] {
+        let b = ((c - self.origin) * self.scale).max(Vec3A::ZERO).as_uvec3();
+        [b.x, b.y, b.z].map(|i| (i as usize).min(self.count - 1))
+    }
+
+    #[inline(always)]
+    fn bin(&self, c: Vec3A, axis: usize) -> usize {
+        let x = ((c[axis] - self.origin[axis]) * self.scale[axis]).max(0.0);
+        (x as usize).min(self.count - 1)
+    }
+}
+
+/// Per axis and bin: the box of the primitives and their count (bins past `count` unused).
+#[derive(Clone, Copy, Debug)]
+struct Bins {
+    boxes: [[Aabb; BINS]; 3],
+    counts: [[u32; BINS]; 3],
+    count: usize,
+}
+
+impl Bins {
+    fn new(count: usize) -> Bins {
+        Bins {
+            boxes: [[Aabb::EMPTY; BINS]; 3],
+            counts: [[0; BINS]; 3],
+            count,
+        }
+    }
+
+    fn fill(&mut self, map: &BinMap, prims: &[BuildPrim]) {
+        for p in prims {
+            let (lo, hi) = (p.lo(), p.hi());
+            let idx = map.bins(lo + hi);
+            for axis in 0..3 {
+                self.boxes[axis][idx[axis]].grow(lo, hi);
+                self.counts[axis][idx[axis]] += 1;
+            }
+        }
+    }
+
+    fn merge(mut self, o: Bins) -> Bins {
+        for axis in 0..3 {
+            for i in 0..self.count {
+                self.boxes[axis][i] = self.boxes[axis][i].union(&o.boxes[axis][i]);
+                self.counts[axis][i] += o.counts[axis][i];
+            }
+        }
+        self
+    }
+}
+
+/// The best SAH split of a range: primitives whose centroid falls in bins `0..=bin` of `axis`
+/// go left.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SahSplit {
+    axis: usize,
+    bin: usize,
+    map: BinMap,
+    /// `TRAVERSAL_COST + (A_L·n_L + A_R·n_R) / A`, in units of one primitive test.
+    pub cost: f32,
+}
+
+/// The cheapest binned split of `prims` (with bounds `rb`), or `None` where every centroid
+/// falls into one bin.
+pub(crate) fn find_split(prims: &[BuildPrim], rb: &RangeBounds) -> Option<SahSplit> {
+    let map = BinMap::new(&rb.centroids, prims.len());
+    let nb = map.count;
+    let mut bins = Bins::new(nb);
+    if prims.len() >= PARALLEL_BINNING {
+        bins = prims
+            .par_chunks(BINNING_CHUNK)
+            .map(|c| {
+                let mut b = Bins::new(nb);
+                b.fill(&map, c);
+                b
+            })
+            .reduce(|| Bins::new(nb), Bins::merge);
+    } else {
+        bins.fill(&map, prims);
+    }
+    let parent_area = rb.bounds.half_area().max(f32::MIN_POSITIVE);
+    let mut best: Option<SahSplit> = None;
+    for axis in 0..3 {
+        if map.scale[axis] == 0.0 {
+            continue;
+        }
+        // Sweep from the right: the cost of everything right of each boundary.
+        let mut right_cost = [0f32; BINS];
+        let mut acc = Aabb::EMPTY;
+        let mut count = 0u32;
+        for i in (1..nb).rev() {
+            acc = acc.union(&bins.boxes[axis][i]);
+            count += bins.counts[axis][i];
+            right_cost[i] = if count > 0 {
+                acc.half_area() * count as f32
+            } else {
+                f32::NAN
+            };
+        }
+        let mut acc = Aabb::EMPTY;
+        let mut count = 0u32;
+        for i in 0..nb - 1 {
+            acc = acc.union(&bins.boxes[axis][i]);
+            count += bins.counts[axis][i];
+            let right = right_cost[i + 1];
+            if count == 0 || right.is_nan() {
+                continue;
+            }
+            let cost = TRAVERSAL_COST + (acc.half_area() * count as f32 + right) / parent_area;
+            if best.is_none_or(|b| cost < b.cost) {
+                best = Some(SahSplit {
+                    axis,
+                    bin: i,
+                    map,
+                    cost,
+                });
+            }
+        }
+    }
+    best
+}
+
+/// Reorders `prims` so those with `left(p)` come first; returns their count and the bounds of
+/// both sides. Deterministic: the result depends only on the input order.
+pub(crate) fn partition(
+    prims: &mut [BuildPrim],
+    left: impl Fn(&BuildPrim) -> bool,
+) -> (usize, RangeBounds, RangeBounds) {
+    let (mut l, mut r) = (RangeBounds::EMPTY, RangeBounds::EMPTY);
+    let (mut i, mut j) = (0, prims.len());
+    while i < j {
+        if left(&prims[i]) {
+            l.add(&prims[i]);
+            i += 1;
+        } else {
+            j -= 1;
+            prims.swap(i, j);
+            r.add(&prims[j]);
+        }
+    }
+    (i, l, r)
+}
+
+/// Applies an SAH split.
+pub(crate) fn partition_sah(
+    prims: &mut [BuildPrim],
+    split: &SahSplit,
+) -> (usize, RangeBounds, RangeBounds) {
+    partition(prims, |p| {
+        split.map.bin(p.centroid2(), split.axis) <= split.bin
+    })
+}
+
+/// Splits at the median centroid of the widest centroid axis (the fallback for degenerate
+/// bins and for very deep ranges): halves the range whatever the distribution.
+pub(crate) fn partition_median(
+    prims: &mut [BuildPrim],
+    rb: &RangeBounds,
+) -> (usize, RangeBounds, RangeBounds) {
+    let extent = rb.centroids.hi - rb.centroids.lo;
+    let axis = if extent.x >= extent.y && extent.x >= extent.z {
+        0
+    } else if extent.y >= extent.z {
+        1
+    } else {
+        2
+    };
+    let mid = prims.len() / 2;
+    prims.select_nth_unstable_by(mid, |a, b| {
+        a.centroid2()[axis].total_cmp(&b.centroid2()[axis])
+    });
+    (mid, RangeBounds::of(&prims[..mid]), RangeBounds::of(&prims[mid..]))
+}
