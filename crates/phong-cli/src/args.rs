@@ -36,6 +36,18 @@ pub enum BackendKind {
     /// The Whitted ray tracer (shadows, mirrors, glass).
     #[default]
     Trace,
+    /// The tiled, multithreaded SIMD rasterizer (local illumination, shadow maps).
+    Raster,
+}
+
+impl BackendKind {
+    /// The name as `--backend` spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            BackendKind::Trace => "trace",
+            BackendKind::Raster => "raster",
+        }
+    }
 }
 
 /// `on` or `off`.

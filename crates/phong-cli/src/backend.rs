@@ -9,5 +9,6 @@ use std::sync::Arc;
 pub fn create(kind: BackendKind, scene: Arc<Scene>) -> Result<Box<dyn Renderer>> {
     match kind {
         BackendKind::Trace => Ok(Box::new(phong_trace::Tracer::new(scene)?)),
+        BackendKind::Raster => Ok(Box::new(phong_raster::Rasterizer::new(scene)?)),
     }
 }

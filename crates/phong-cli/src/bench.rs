@@ -23,11 +23,15 @@ pub fn run(args: BenchArgs) -> Result<()> {
     let scene = Arc::new(loaded.scene);
     let pool = setup::thread_pool(args.overrides.threads)?;
     let threads = pool.current_num_threads();
-    let name = args.scene.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "demo".into());
+    let name = args
+        .scene
+        .as_ref()
+        .map(|p| p.display().to_string())
+        .unwrap_or_else(|| "demo".into());
     let s = &scene.settings;
     let mut report = json!({
         "scene": name,
-        "backend": backend_name(args.overrides.backend),
+        "backend": args.overrides.backend.name(),
         "width": s.width,
         "height": s.height,
         "samples": s.samples,
@@ -135,12 +139,6 @@ fn embree_rays(
     })
 }
 
-fn backend_name(kind: BackendKind) -> &'static str {
-    match kind {
-        BackendKind::Trace => "trace",
-    }
-}
-
 fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1000.0
 }
@@ -149,7 +147,11 @@ fn ms(t: Instant) -> f64 {
 fn median_min_max(times: &mut [f64]) -> (f64, f64, f64) {
     times.sort_by(f64::total_cmp);
     let n = times.len();
-    let median = if n % 2 == 1 { times[n / 2] } else { 0.5 * (times[n / 2 - 1] + times[n / 2]) };
+    let median = if n % 2 == 1 {
+        times[n / 2]
+    } else {
+        0.5 * (times[n / 2 - 1] + times[n / 2])
+    };
     (median, times[0], times[n - 1])
 }
 

@@ -14,6 +14,10 @@ pub fn run(args: CheckArgs) -> Result<()> {
     for w in &warnings {
         eprintln!("warning: {w}");
     }
-    println!("{} warning{}", warnings.len(), if warnings.len() == 1 { "" } else { "s" });
+    println!(
+        "{} warning{}",
+        warnings.len(),
+        if warnings.len() == 1 { "" } else { "s" }
+    );
     Ok(())
 }

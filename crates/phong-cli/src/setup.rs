@@ -8,8 +8,12 @@ use phong_scene::{LoadOptions, Loaded};
 use std::path::Path;
 
 /// Environment variables that raise (or lower) the limits, with what each sets.
-const LIMIT_VARS: [&str; 4] =
-    ["PHONG_MAX_PIXELS", "PHONG_MAX_SAMPLES", "PHONG_MAX_TRIANGLES", "PHONG_MAX_MEMORY_MB"];
+const LIMIT_VARS: [&str; 4] = [
+    "PHONG_MAX_PIXELS",
+    "PHONG_MAX_SAMPLES",
+    "PHONG_MAX_TRIANGLES",
+    "PHONG_MAX_MEMORY_MB",
+];
 
 /// The limits in force: the defaults, the memory limit capped by the memory this machine has
 /// free, and any `PHONG_MAX_*` environment variable.
@@ -19,7 +23,9 @@ pub fn limits() -> Result<Limits> {
         limits.max_memory_bytes = limits.max_memory_bytes.min(available);
     }
     for var in LIMIT_VARS {
-        let Ok(text) = std::env::var(var) else { continue };
+        let Ok(text) = std::env::var(var) else {
+            continue;
+        };
         let value: u64 = text
             .trim()
             .parse()
@@ -65,13 +71,20 @@ pub fn apply(scene: &mut Scene, o: &Overrides, limits: &Limits) -> Result<()> {
     if let Some(sh) = o.shadows {
         s.shadows = Some(sh == OnOff::On);
     }
-    let flags = [("--width", o.width.is_some()), ("--height", o.height.is_some()), ("--samples", o.samples.is_some())];
+    let flags = [
+        ("--width", o.width.is_some()),
+        ("--height", o.height.is_some()),
+        ("--samples", o.samples.is_some()),
+    ];
     let named: Vec<&str> = flags.iter().filter(|f| f.1).map(|f| f.0).collect();
     limits.check_scene(scene).with_context(|| {
         if named.is_empty() {
             "the scene's [render] settings".to_string()
         } else {
-            format!("{} (with the scene's other [render] settings)", named.join(", "))
+            format!(
+                "{} (with the scene's other [render] settings)",
+                named.join(", ")
+            )
         }
     })?;
     Ok(())
@@ -82,7 +95,9 @@ pub fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
     let mut b = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         if n == 0 {
-            return Err(anyhow!("--threads 0: give at least 1 thread, or leave it out for one per core"));
+            return Err(anyhow!(
+                "--threads 0: give at least 1 thread, or leave it out for one per core"
+            ));
         }
         b = b.num_threads(n);
     }

@@ -53,11 +53,18 @@ pub enum OutputError {
 impl Format {
     /// The format for `path`, from its extension (case-insensitive).
     pub fn for_path(path: &Path) -> Result<Format, OutputError> {
-        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .unwrap_or("")
+            .to_ascii_lowercase();
         match ext.as_str() {
             "png" => Ok(Format::Png),
             "exr" => Ok(Format::Exr),
-            _ => Err(OutputError::UnknownFormat { path: path.to_path_buf(), ext }),
+            _ => Err(OutputError::UnknownFormat {
+                path: path.to_path_buf(),
+                ext,
+            }),
         }
     }
 }
@@ -102,14 +109,24 @@ pub fn encode_exr(image: &Image) -> Result<Vec<u8>, String> {
 }
 
 /// Writes `image` to `path` in the format its extension names, atomically.
-pub fn write_image(path: &Path, image: &Image, transform: OutputTransform) -> Result<(), OutputError> {
+pub fn write_image(
+    path: &Path,
+    image: &Image,
+    transform: OutputTransform,
+) -> Result<(), OutputError> {
     let format = Format::for_path(path)?;
     let bytes = match format {
         Format::Png => encode_png(image, transform),
         Format::Exr => encode_exr(image),
     }
-    .map_err(|message| OutputError::Encode { path: path.to_path_buf(), message })?;
-    write_atomically(path, &bytes).map_err(|source| OutputError::Io { path: path.to_path_buf(), source })
+    .map_err(|message| OutputError::Encode {
+        path: path.to_path_buf(),
+        message,
+    })?;
+    write_atomically(path, &bytes).map_err(|source| OutputError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
 }
 
 #[cfg(test)]

@@ -29,7 +29,12 @@ fn cpu_ms() -> f64 {
     // Fields after the command name (which is in parentheses and may hold spaces).
     let rest = stat.rsplit(')').next().unwrap_or("");
     let fields: Vec<&str> = rest.split_whitespace().collect();
-    let tick = |k: usize| fields.get(k).and_then(|f| f.parse::<f64>().ok()).unwrap_or(0.0);
+    let tick = |k: usize| {
+        fields
+            .get(k)
+            .and_then(|f| f.parse::<f64>().ok())
+            .unwrap_or(0.0)
+    };
     // utime and stime are fields 14 and 15 of the line, 12 and 13 after the name.
     (tick(11) + tick(12)) * 1e3 / TICKS_PER_SECOND
 }
@@ -42,7 +47,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let frames: usize = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(10);
     let threads: usize = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(0);
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?;
     let t = Instant::now();
     let loaded = phong_scene::load(std::path::Path::new(path), &Default::default())?;
     let scene = Arc::new(loaded.scene);

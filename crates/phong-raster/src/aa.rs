@@ -25,7 +25,7 @@ impl SampleGrid {
         let mut a = 1;
         let mut d = 1u32;
         while d.saturating_mul(d) <= n {
-            if n % d == 0 {
+            if n.is_multiple_of(d) {
                 a = d;
             }
             d += 1;
@@ -46,7 +46,14 @@ mod tests {
     /// 1 → 1×1, 4 → 2×2, 8 → 2×4, 12 → 3×4, 7 (prime) → 1×7, 16 → 4×4.
     #[test]
     fn grids() {
-        let cases = [(1, 1, 1), (4, 2, 2), (8, 2, 4), (12, 3, 4), (7, 1, 7), (16, 4, 4)];
+        let cases = [
+            (1, 1, 1),
+            (4, 2, 2),
+            (8, 2, 4),
+            (12, 3, 4),
+            (7, 1, 7),
+            (16, 4, 4),
+        ];
         for (n, a, b) in cases {
             assert_eq!(SampleGrid::new(n), SampleGrid { a, b }, "n = {n}");
         }

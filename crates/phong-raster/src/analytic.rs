@@ -99,7 +99,9 @@ impl Analytic {
         let stride = r.width() as usize;
         for p in &self.planes {
             // The key is affine: evaluate it at the tile's first sample in f64, step in f32.
-            let d = |i: u32, j: u32| view.d0.as_dvec3() + view.dx.as_dvec3() * i as f64 + view.dy.as_dvec3() * j as f64;
+            let d = |i: u32, j: u32| {
+                view.d0.as_dvec3() + view.dx.as_dvec3() * i as f64 + view.dy.as_dvec3() * j as f64
+            };
             let k0 = d(r.x0, r.y0).dot(p.scaled_normal);
             let ki = view.dx.as_dvec3().dot(p.scaled_normal) as f32;
             let kj = view.dy.as_dvec3().dot(p.scaled_normal) as f32;

@@ -43,10 +43,10 @@ impl ClipPlanes {
     #[inline]
     pub fn outcode(&self, c: Vec4) -> u32 {
         let mut code = 0;
-        if !(self.planes[0].dot(c) >= 0.0) {
+        if outside(self.planes[0].dot(c)) {
             code |= OUT_NEAR;
         }
-        if self.planes[1..].iter().any(|p| !(p.dot(c) >= 0.0)) {
+        if self.planes[1..].iter().any(|p| outside(p.dot(c))) {
             code |= OUT_GUARD;
         }
         code
@@ -90,16 +90,17 @@ impl ClipPlanes {
     }
 }
 
+/// Whether a plane distance puts a point outside (negative, or NaN).
+#[inline]
+fn outside(d: f32) -> bool {
+    d.is_nan() || d < 0.0
+}
+
 /// A clipped clip-space point as a screen vertex (in front of the near plane by construction).
 #[inline]
 fn to_screen(c: Vec4) -> ScreenVertex {
     let inv_w = 1.0 / c.w;
-    ScreenVertex {
-        x: c.x * inv_w,
-        y: c.y * inv_w,
-        key: inv_w,
-        outside: 0,
-    }
+    ScreenVertex::new(c.x * inv_w, c.y * inv_w, inv_w)
 }
 
 #[cfg(test)]

@@ -7,8 +7,9 @@
 //! All storage is kept between frames: vectors are cleared, not dropped.
 
 use crate::clip::ClipPlanes;
+use crate::closed::Component;
 use crate::raster::{footprint, ScreenVertex, OUT_NEAR};
-use crate::scene_data::SceneData;
+use crate::scene_data::{SceneData, INFO_TWO_SIDED};
 use crate::tiles::TileGrid;
 use crate::view::View;
 use rayon::prelude::*;
@@ -46,26 +47,47 @@ pub struct Geometry {
     pub vertices: Vec<ScreenVertex>,
     /// The binning chunks.
     pub chunks: Vec<Chunk>,
+    /// Per mesh component, whether this frame may cull its back faces ([`crate::closed`]).
+    pub cull_component: Vec<bool>,
 }
 
 impl Geometry {
     /// Transforms and bins every triangle of `data` for `view` over `tiles`.
     pub fn run(&mut self, data: &SceneData, view: &View, planes: &ClipPlanes, tiles: &TileGrid) {
         self.transform(data, view, planes);
+        let eye = view.rays.eye;
+        self.cull_component.clear();
+        self.cull_component.extend(data.components.iter().map(|c| {
+            let outside = eye.cmplt(c.lo).any() || eye.cmpgt(c.hi).any();
+            c.closed && outside && min_depth(c, view) > view.znear
+        }));
+        let cull_component = &self.cull_component;
         let n_chunks = data.triangles.len().div_ceil(TRIANGLES_PER_CHUNK);
         self.chunks.resize_with(n_chunks, Chunk::default);
         let n_tiles = tiles.count();
         let vertices = &self.vertices;
-        self.chunks.par_iter_mut().enumerate().for_each(|(c, chunk)| {
-            chunk.bins.resize_with(n_tiles, Vec::new);
-            chunk.bins.iter_mut().for_each(Vec::clear);
-            chunk.clipped.clear();
-            let start = c * TRIANGLES_PER_CHUNK;
-            let end = (start + TRIANGLES_PER_CHUNK).min(data.triangles.len());
-            for t in start..end {
-                bin_triangle(data, view, planes, tiles, vertices, t as u32, chunk);
-            }
-        });
+        self.chunks
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(c, chunk)| {
+                chunk.bins.resize_with(n_tiles, Vec::new);
+                chunk.bins.iter_mut().for_each(Vec::clear);
+                chunk.clipped.clear();
+                let start = c * TRIANGLES_PER_CHUNK;
+                let end = (start + TRIANGLES_PER_CHUNK).min(data.triangles.len());
+                for t in start..end {
+                    bin_triangle(
+                        data,
+                        view,
+                        planes,
+                        tiles,
+                        vertices,
+                        cull_component,
+                        t as u32,
+                        chunk,
+                    );
+                }
+            });
     }
 
     fn transform(&mut self, data: &SceneData, view: &View, planes: &ClipPlanes) {
@@ -79,18 +101,36 @@ impl Geometry {
                 for (o, p) in out.iter_mut().zip(pos) {
                     let c = m * p.extend(1.0);
                     let inv_w = 1.0 / c.w;
-                    *o = ScreenVertex {
-                        x: c.x * inv_w,
-                        y: c.y * inv_w,
-                        key: inv_w,
-                        outside: planes.outcode(c),
+                    let outside = planes.outcode(c);
+                    *o = if outside == 0 {
+                        ScreenVertex::new(c.x * inv_w, c.y * inv_w, inv_w)
+                    } else {
+                        ScreenVertex {
+                            outside,
+                            ..ScreenVertex::default()
+                        }
                     };
                 }
             });
     }
 }
 
+/// The smallest view depth of a component's bounding box (at a corner: depth is linear).
+fn min_depth(c: &Component, view: &View) -> f32 {
+    (0..8)
+        .map(|k| {
+            let p = glam::Vec3::new(
+                if k & 1 == 0 { c.lo.x } else { c.hi.x },
+                if k & 2 == 0 { c.lo.y } else { c.hi.y },
+                if k & 4 == 0 { c.lo.z } else { c.hi.z },
+            );
+            (p - view.rays.eye).dot(view.rays.forward)
+        })
+        .fold(f32::INFINITY, f32::min)
+}
+
 /// Culls, clips and bins triangle `t` into `chunk`.
+#[allow(clippy::too_many_arguments)]
 #[inline]
 fn bin_triangle(
     data: &SceneData,
@@ -98,6 +138,7 @@ fn bin_triangle(
     planes: &ClipPlanes,
     tiles: &TileGrid,
     vertices: &[ScreenVertex],
+    cull_component: &[bool],
     t: u32,
     chunk: &mut Chunk,
 ) {
@@ -107,7 +148,8 @@ fn bin_triangle(
         vertices[b as usize],
         vertices[c as usize],
     ];
-    let cull_back = !data.meshes[data.triangle_meshes[t as usize] as usize].two_sided;
+    let cull_back = data.triangle_info[t as usize] & INFO_TWO_SIDED == 0
+        || cull_component[data.triangle_components[t as usize] as usize];
     let outside = v[0].outside | v[1].outside | v[2].outside;
     if outside == 0 {
         push(tiles, &v, t, cull_back, &mut chunk.bins);

@@ -1,5 +1,5 @@
 //! Gouraud shading: the model evaluated once per vertex (and material) with the normative
-//! scalar [`phong_model::shade`], and the colours interpolated across each triangle by the
+//! scalar [`phong_model::shade()`], and the colours interpolated across each triangle by the
 //! shading pass ([`crate::surface`]). The view vector is the vertex's own, towards the eye, and
 //! a textured material is sampled at the vertex's texture coordinate, so texture detail
 //! between vertices is lost, as in classic per-vertex lighting.

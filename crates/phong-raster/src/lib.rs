@@ -13,6 +13,11 @@
 //!   ordered-grid supersampling ([`aa`]).
 //! - Output is the same bytes for any thread count: work is split into fixed chunks and tiles
 //!   whose results never depend on which thread ran them.
+//! - Only the first surface is shaded (local illumination): mirrors and glass (`reflect`,
+//!   `transmit`) are the tracer's, so the two agree with the tracer's `max_depth = 1`.
+//! - One-sided meshes have their back faces culled, as OpenGL does: an open one-sided mesh
+//!   seen from behind shows what lies behind it, where the tracer shows its back (emission and
+//!   ambient only). Closed meshes ([`closed`]) also skip back faces that can never show.
 //!
 //! ```
 //! use phong_model::{Light, Material, Object, PointLight, Renderer, Scene, Sphere, Vec3};
@@ -40,6 +45,7 @@
 pub mod aa;
 pub mod analytic;
 pub mod clip;
+pub mod closed;
 pub mod geometry;
 pub mod gouraud;
 pub mod raster;

@@ -16,21 +16,37 @@ pub const SUBPIXEL_BITS: u32 = 8;
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 /// Half a sample in fixed point: sample centres sit at `i·ONE + HALF`.
 const HALF: i64 = ONE / 2;
+/// Bounding boxes of at most this many samples take the small-triangle path.
+const SMALL_BOX: i64 = 6;
 /// Offset that makes every guard-band coordinate positive before rounding, so that a plain
 /// truncating conversion rounds to nearest (`f64::round` is a library call on baseline x86).
 const ROUND_OFFSET: f64 = (1u64 << 40) as f64;
 
-/// A vertex in the sample grid: position, inverse view depth, and clip outcodes.
+/// A vertex in the sample grid: position snapped to 1/256 sample, inverse view depth, and
+/// clip outcodes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ScreenVertex {
-    /// Column, in samples.
-    pub x: f32,
-    /// Row, in samples.
-    pub y: f32,
+    /// Column, in 1/256 samples (meaningful only without [`OUT_GUARD`]).
+    pub x: i32,
+    /// Row, in 1/256 samples.
+    pub y: i32,
     /// `1 / z_view`: the depth key, larger is nearer.
     pub key: f32,
     /// [`OUT_NEAR`] and [`OUT_GUARD`] bits.
     pub outside: u32,
+}
+
+impl ScreenVertex {
+    /// The vertex at sample-grid position `(x, y)` (inside the guard band) with depth key `key`.
+    #[inline]
+    pub fn new(x: f32, y: f32, key: f32) -> ScreenVertex {
+        ScreenVertex {
+            x: fixed(x) as i32,
+            y: fixed(y) as i32,
+            key,
+            outside: 0,
+        }
+    }
 }
 
 /// Outcode: the vertex is nearer than the near plane (or behind the eye).
@@ -74,8 +90,8 @@ pub struct Footprint {
 /// Snapped coordinates and signed double area.
 #[inline]
 fn snap(v: &[ScreenVertex; 3]) -> ([i64; 3], [i64; 3], i64) {
-    let xs = [fixed(v[0].x), fixed(v[1].x), fixed(v[2].x)];
-    let ys = [fixed(v[0].y), fixed(v[1].y), fixed(v[2].y)];
+    let xs = [v[0].x as i64, v[1].x as i64, v[2].x as i64];
+    let ys = [v[0].y as i64, v[1].y as i64, v[2].y as i64];
     let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (ys[1] - ys[0]) * (xs[2] - xs[0]);
     (xs, ys, area)
 }
@@ -111,7 +127,7 @@ pub struct TileTarget<'a> {
     pub rect: TileRect,
     /// Depth keys (`1/z`, 0 = nothing yet).
     pub depth: &'a mut [f32],
-    /// Primitive ids.
+    /// Primitive ids, or empty for a depth-only target (a shadow map).
     pub ids: &'a mut [u32],
 }
 
@@ -142,6 +158,7 @@ pub fn draw_triangle(v: &[ScreenVertex; 3], id: u32, cull_back: bool, t: &mut Ti
     let mut e_row = [0i64; 3];
     let mut di = [0i64; 3];
     let mut dj = [0i64; 3];
+    let mut biases = [0i64; 3];
     for k in 0..3 {
         let (a, b) = (k, (k + 1) % 3);
         let dx = xs[b] - xs[a];
@@ -151,26 +168,60 @@ pub fn draw_triangle(v: &[ScreenVertex; 3], id: u32, cull_back: bool, t: &mut Ti
         let top_left = dy < 0 || (dy == 0 && dx > 0);
         let bias = if top_left { 0 } else { -1 };
         e_row[k] = dx * (cy - ys[a]) - dy * (cx - xs[a]) + bias;
+        biases[k] = bias;
         di[k] = -dy * ONE;
         dj[k] = dx * ONE;
     }
-    let plane = DepthPlane::new(&v, i0 as f64 + 0.5, j0 as f64 + 0.5);
-    TRIS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    BOX.fetch_add(((i1-i0+1)*(j1-j0+1)) as u64, std::sync::atomic::Ordering::Relaxed);
     let stride = r.width() as usize;
+    if (i1 - i0 + 1) * (j1 - j0 + 1) <= SMALL_BOX {
+        // Small triangles (most of a dense mesh) cover at most a few samples: test each one
+        // directly, and weigh the keys by the edge functions (the barycentric coordinates
+        // times the area) only where a sample is covered, skipping the depth-plane set-up.
+        let inv_area = 1.0 / area.abs() as f32;
+        for j in j0..=j1 {
+            let row = (j - r.y0 as i64) as usize * stride;
+            for i in i0..=i1 {
+                let (si, sj) = (i - i0, j - j0);
+                let e: [i64; 3] = std::array::from_fn(|k| e_row[k] + si * di[k] + sj * dj[k]);
+                if (e[0] | e[1] | e[2]) < 0 {
+                    continue;
+                }
+                // Edge k's function (without the fill-rule bias) is the weight of the vertex
+                // opposite it, k + 2.
+                let w: [f32; 3] = std::array::from_fn(|k| (e[k] - biases[k]) as f32);
+                let key = (w[1] * v[0].key + w[2] * v[1].key + w[0] * v[2].key) * inv_area;
+                let idx = row + (i - r.x0 as i64) as usize;
+                if key > t.depth[idx] {
+                    t.depth[idx] = key;
+                    if let Some(slot) = t.ids.get_mut(idx) {
+                        *slot = id;
+                    }
+                }
+            }
+        }
+        return;
+    }
+    let plane = DepthPlane::new(&v, &xs, &ys, area.abs(), i0, j0);
     for j in j0..=j1 {
         let mut e = e_row;
         let row = (j - r.y0 as i64) as usize * stride;
         let kj = plane.base + (j - j0) as f32 * plane.dj;
+        // The inside samples of a row are one run (the triangle is convex): once a run has
+        // started, the first outside sample ends the row.
+        let mut started = false;
         for i in i0..=i1 {
             if (e[0] | e[1] | e[2]) >= 0 {
+                started = true;
                 let key = kj + (i - i0) as f32 * plane.di;
                 let idx = row + (i - r.x0 as i64) as usize;
-                IN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                 if key > t.depth[idx] {
                     t.depth[idx] = key;
-                    t.ids[idx] = id;
+                    if let Some(slot) = t.ids.get_mut(idx) {
+                        *slot = id;
+                    }
                 }
+            } else if started {
+                break;
             }
             e[0] += di[0];
             e[1] += di[1];
@@ -183,7 +234,7 @@ pub fn draw_triangle(v: &[ScreenVertex; 3], id: u32, cull_back: bool, t: &mut Ti
 }
 
 /// The depth key as a plane over the sample grid: `base` at the first sample, `di`/`dj` per
-/// sample right/down. The gradient is solved in `f64` so thin triangles stay well-conditioned.
+/// sample right/down, solved on the snapped vertices (whose area is exact and nonzero).
 struct DepthPlane {
     base: f32,
     di: f32,
@@ -191,29 +242,36 @@ struct DepthPlane {
 }
 
 impl DepthPlane {
-    fn new(v: &[ScreenVertex; 3], px: f64, py: f64) -> DepthPlane {
-        let (x0, y0, k0) = (v[0].x as f64, v[0].y as f64, v[0].key as f64);
-        let (x1, y1, k1) = (v[1].x as f64 - x0, v[1].y as f64 - y0, v[1].key as f64 - k0);
-        let (x2, y2, k2) = (v[2].x as f64 - x0, v[2].y as f64 - y0, v[2].key as f64 - k0);
-        let det = x1 * y2 - x2 * y1;
-        if det == 0.0 {
-            // Snapping gave area where the float positions have none: a flat key is fine.
-            return DepthPlane {
-                base: k0 as f32,
-                di: 0.0,
-                dj: 0.0,
-            };
-        }
-        let kx = (k1 * y2 - k2 * y1) / det;
-        let ky = (k2 * x1 - k1 * x2) / det;
+    /// The plane through the three vertices' keys at their snapped positions (`xs`, `ys` in
+    /// fixed point, `area` their doubled area, nonzero), evaluated from sample `(i0, j0)`.
+    fn new(
+        v: &[ScreenVertex; 3],
+        xs: &[i64; 3],
+        ys: &[i64; 3],
+        area: i64,
+        i0: i64,
+        j0: i64,
+    ) -> DepthPlane {
+        let scale = 1.0 / ONE as f32;
+        let (x1, y1) = (
+            (xs[1] - xs[0]) as f32 * scale,
+            (ys[1] - ys[0]) as f32 * scale,
+        );
+        let (x2, y2) = (
+            (xs[2] - xs[0]) as f32 * scale,
+            (ys[2] - ys[0]) as f32 * scale,
+        );
+        let (k0, k1, k2) = (v[0].key, v[1].key - v[0].key, v[2].key - v[0].key);
+        // `area` is in fixed² units; the gradient wants samples².
+        let inv_det = (ONE * ONE) as f32 / area as f32;
+        let kx = (k1 * y2 - k2 * y1) * inv_det;
+        let ky = (k2 * x1 - k1 * x2) * inv_det;
+        let px = ((i0 * ONE + HALF) - xs[0]) as f32 * scale;
+        let py = ((j0 * ONE + HALF) - ys[0]) as f32 * scale;
         DepthPlane {
-            base: (k0 + kx * (px - x0) + ky * (py - y0)) as f32,
-            di: kx as f32,
-            dj: ky as f32,
+            base: k0 + kx * px + ky * py,
+            di: kx,
+            dj: ky,
         }
     }
 }
-
-pub static TRIS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-pub static BOX: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-pub static IN: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);

@@ -79,12 +79,6 @@ impl Rasterizer {
         self.shadows = None;
         Ok(())
     }
-
-    /// Forces the portable (non-AVX2) shading path, for tests that compare the two.
-    #[doc(hidden)]
-    pub fn force_portable_simd(&mut self) {
-        self.level = Level::Portable;
-    }
 }
 
 /// Writes tiles' pixels into the output image from worker threads.
@@ -106,7 +100,10 @@ impl ImageWriter {
     /// and each tile is rendered by exactly one task.
     unsafe fn write_row(&self, x: u32, y: u32, pixels: &[Vec3]) {
         let start = y as usize * self.width + x as usize;
-        assert!(start + pixels.len() <= self.len, "tile row outside the image");
+        assert!(
+            start + pixels.len() <= self.len,
+            "tile row outside the image"
+        );
         // SAFETY: in bounds (asserted), and disjoint from every other task's writes (caller).
         unsafe {
             std::ptr::copy_nonoverlapping(pixels.as_ptr(), self.ptr.add(start), pixels.len());
@@ -119,7 +116,11 @@ impl Renderer for Rasterizer {
         "raster"
     }
 
-    fn render_into(&mut self, target: &mut Image, progress: &dyn Progress) -> Result<(), RenderError> {
+    fn render_into(
+        &mut self,
+        target: &mut Image,
+        progress: &dyn Progress,
+    ) -> Result<(), RenderError> {
         let scene = self.data.scene.clone();
         let s = &scene.settings;
         NO_LIMITS.check_image(s.width, s.height, s.samples)?;
@@ -128,18 +129,20 @@ impl Renderer for Rasterizer {
         let tiles = TileGrid::new(view.grid_w, view.grid_h, grid);
         target.resize(s.width, s.height);
         let planes = ClipPlanes::new(view.znear, view.grid_w, view.grid_h);
-        let t0 = std::time::Instant::now();
         self.geometry.run(&self.data, &view, &planes, &tiles);
-        let t_geo = t0.elapsed();
         self.analytic.setup(&self.data, &view, &tiles);
         if scene.shadows(false) && self.shadows.is_none() {
-            self.shadows = Some(ShadowMaps::default());
+            self.shadows = Some(ShadowMaps::build(&self.data));
         }
-        let shadows = if scene.shadows(false) { self.shadows.as_ref() } else { None };
+        let shadows = if scene.shadows(false) {
+            self.shadows.as_ref()
+        } else {
+            None
+        };
         if !self.data.gouraud_slots.is_empty() {
-            let vis = |j: usize, p: Vec3, n: Vec3, ls: &phong_model::LightSample| match shadows {
+            let vis = |j: usize, p: Vec3, n: Vec3, _: &phong_model::LightSample| match shadows {
                 None => true,
-                Some(m) => m.visibility(j, p, n, ls.l) >= 0.5,
+                Some(m) => m.visibility(j, p, n) >= 0.5,
             };
             vertex_colors(&self.data, view.rays.eye, &vis, &mut self.gouraud);
         }
@@ -159,7 +162,8 @@ impl Renderer for Rasterizer {
             width: s.width as usize,
             len: target.pixels.len(),
         };
-        let (geometry, analytic, scratch, level) = (&self.geometry, &self.analytic, &self.scratch, self.level);
+        let (geometry, analytic, scratch, level) =
+            (&self.geometry, &self.analytic, &self.scratch, self.level);
         progress.start(tiles.count() as u64);
         (0..tiles.count()).into_par_iter().for_each(|t| {
             let slot = rayon::current_thread_index().unwrap_or(0) % scratch.len();
@@ -177,14 +181,9 @@ impl Renderer for Rasterizer {
                 depth: &mut sc.depth[..n],
                 ids: &mut sc.ids[..n],
             };
-            let skip = std::env::var("PHONG_RASTER_SKIP").unwrap_or_default();
-            if !skip.contains("raster") {
             analytic.draw(&view, t, &mut target);
             draw_binned(&self.data, geometry, t, &mut target);
-            }
-            if !skip.contains("shade") {
             shade_tile(level, &ctx, rect, &sc.ids[..n], &mut sc.colors[..n]);
-            }
             resolve(grid, rect, &sc.colors[..n], &mut sc.row, &mut |x, y, px| {
                 // SAFETY: tile `t` writes only its own pixels, and each tile runs once.
                 unsafe { writer.write_row(x, y, px) }
@@ -192,11 +191,6 @@ impl Renderer for Rasterizer {
             progress.advance(1);
         });
         progress.finish();
-        if std::env::var_os("PHONG_RASTER_PROFILE").is_some() {
-            eprintln!("TMP geometry {:?} total {:?}", t_geo, t0.elapsed());
-            use std::sync::atomic::Ordering::Relaxed;
-            eprintln!("TMP tris {} box {} inside {}", crate::raster::TRIS.swap(0, Relaxed), crate::raster::BOX.swap(0, Relaxed), crate::raster::IN.swap(0, Relaxed));
-        }
         self.stats.primary_rays = view.grid_w as u64 * view.grid_h as u64;
         Ok(())
     }

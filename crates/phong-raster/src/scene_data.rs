@@ -5,6 +5,7 @@
 //! Primitive ids, written by the visibility pass and read by the shading pass, number
 //! triangles first, then spheres, then planes; 0 is "nothing here".
 
+use crate::closed::{components, Component};
 use glam::{Vec2, Vec3};
 use phong_model::{
     Material, Object, Plane, RenderError, Scene, ShadingMaterial, ShadingMode, Sphere,
@@ -106,6 +107,10 @@ pub struct SceneData {
     pub gouraud_slots: Vec<GouraudSlot>,
     /// World bounds of the bounded objects (spheres and meshes).
     pub bounds: Option<(Vec3, Vec3)>,
+    /// The connected part (index into `components`) of each triangle.
+    pub triangle_components: Vec<u32>,
+    /// The connected parts of all meshes ([`crate::closed`]).
+    pub components: Vec<Component>,
 }
 
 fn invalid(what: String) -> RenderError {
@@ -169,18 +174,30 @@ impl SceneData {
         let n = m.positions.len();
         let name = &m.name;
         if m.has_normals() && m.normals.len() != n {
-            return Err(invalid(format!("mesh {name}: {} normals for {n} vertices", m.normals.len())));
+            return Err(invalid(format!(
+                "mesh {name}: {} normals for {n} vertices",
+                m.normals.len()
+            )));
         }
         if m.has_uvs() && m.uvs.len() != n {
-            return Err(invalid(format!("mesh {name}: {} uvs for {n} vertices", m.uvs.len())));
+            return Err(invalid(format!(
+                "mesh {name}: {} uvs for {n} vertices",
+                m.uvs.len()
+            )));
         }
         if m.triangle_materials.len() != m.triangles.len() {
-            return Err(invalid(format!("mesh {name}: materials do not match its triangles")));
+            return Err(invalid(format!(
+                "mesh {name}: materials do not match its triangles"
+            )));
         }
         let base = self.positions.len();
         let base32 = u32::try_from(base + n).map_err(|_| invalid("too many vertices".into()))?;
         let base32 = base32 - n as u32;
-        let shading = if m.has_normals() { m.shading } else { ShadingMode::Flat };
+        let shading = if m.has_normals() {
+            m.shading
+        } else {
+            ShadingMode::Flat
+        };
         let mut info = MeshInfo {
             shading,
             two_sided: m.two_sided,
@@ -191,7 +208,9 @@ impl SceneData {
         let mesh_index = self.meshes.len() as u32;
         for (t, (tri, &mat)) in m.triangles.iter().zip(&m.triangle_materials).enumerate() {
             if tri.iter().any(|&i| i as usize >= n) {
-                return Err(invalid(format!("mesh {name}: triangle {t} indexes past its vertices")));
+                return Err(invalid(format!(
+                    "mesh {name}: triangle {t} indexes past its vertices"
+                )));
             }
             check_material(scene, mat, &format!("mesh {name}"))?;
             if mat > INFO_MATERIAL_MASK {
@@ -228,6 +247,11 @@ impl SceneData {
                 info.gouraud_corners.push(corners);
             }
         }
+        let (tc, comps) = components(&m.positions, &m.triangles);
+        let offset = self.components.len() as u32;
+        self.triangle_components
+            .extend(tc.iter().map(|c| c + offset));
+        self.components.extend(comps);
         self.positions.extend_from_slice(&m.positions);
         if m.has_normals() {
             self.normals.extend_from_slice(&m.normals);

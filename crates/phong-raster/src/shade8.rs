@@ -1,5 +1,5 @@
-//! The SIMD twin of [`phong_model::shade`]: the same formula on eight points at once, term for
-//! term and in the same order, for every light type.
+//! The SIMD twin of [`phong_model::shade()`]: the same formula on eight points at once, every
+//! light type, the lights summed in the same order.
 //!
 //! ```text
 //! I = ke + Σ_ambient ka ⊙ La
@@ -17,6 +17,7 @@ use crate::simd::math::pow0;
 use crate::simd::portable::Portable;
 use crate::simd::{LaneMask, Lanes, Level, LANES, V3};
 use phong_model::{Attenuation, Light, SpecularModel};
+use std::ops::{Add, Mul, Neg, Sub};
 
 /// Eight shading points in structure-of-arrays form (arrays, for callers and tests that
 /// fill lanes one by one; [`Points8::geometry`] and [`Points8::material`] load them).
@@ -267,7 +268,9 @@ pub fn shade_points_at(
     }
     let _ = level;
     let (g, m) = (pts.geometry::<Portable>(), pts.material::<Portable>());
-    let c = shade8::<Portable>(&g, &m, lights, model, &mut |_, _, _, _| Portable::splat(1.0));
+    let c = shade8::<Portable>(&g, &m, lights, model, &mut |_, _, _, _| {
+        Portable::splat(1.0)
+    });
     [c.x.to_array(), c.y.to_array(), c.z.to_array()]
 }
 
@@ -275,7 +278,11 @@ pub fn shade_points_at(
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn shade_points_avx2(pts: &Points8, lights: &[Light], model: SpecularModel) -> [[f32; LANES]; 3] {
+unsafe fn shade_points_avx2(
+    pts: &Points8,
+    lights: &[Light],
+    model: SpecularModel,
+) -> [[f32; LANES]; 3] {
     use crate::simd::avx2::Avx;
     let (g, m) = (pts.geometry::<Avx>(), pts.material::<Avx>());
     let c = shade8::<Avx>(&g, &m, lights, model, &mut |_, _, _, _| Avx::splat(1.0));

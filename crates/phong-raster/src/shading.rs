@@ -4,7 +4,7 @@
 //! the tile's pixels are resolved from their samples.
 //!
 //! The lighting runs on AVX2+FMA when the CPU has them ([`Level::Avx2`]) and on the portable
-//! lanes otherwise; the choice is made once, when the rasterizer is created.
+//! lanes otherwise; the rasterizer picks the level once, when it is created.
 
 use crate::aa::SampleGrid;
 use crate::scene_data::{SceneData, NO_PRIMITIVE};
@@ -12,7 +12,7 @@ use crate::shade8::shade8;
 use crate::shadow::ShadowMaps;
 use crate::simd::portable::Portable;
 use crate::simd::{Lanes, Level, LANES, V3};
-use crate::surface8::{surfaces8, Gather};
+use crate::surface8::surfaces8;
 use crate::tiles::TileRect;
 use crate::view::View;
 use glam::Vec3;
@@ -32,13 +32,16 @@ pub struct ShadeContext<'a> {
 /// Shades the samples of `rect` whose primitive ids are `ids` into `out` (both row-major over
 /// the rectangle).
 pub fn shade_tile(level: Level, ctx: &ShadeContext, rect: TileRect, ids: &[u32], out: &mut [Vec3]) {
-    match level {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: `Level::Avx2` is only ever produced by `Level::detect` after
-        // `is_x86_feature_detected!` confirmed AVX2 and FMA.
-        Level::Avx2 => unsafe { shade_tile_avx2(ctx, rect, ids, out) },
-        _ => shade_tile_lanes::<Portable>(ctx, rect, ids, out),
+    // `Level` is public, so a caller could ask for AVX2 on a CPU without it: check again (the
+    // detection is cached, this costs a load per tile).
+    #[cfg(target_arch = "x86_64")]
+    if level == Level::Avx2 && Level::detect() == Level::Avx2 {
+        // SAFETY: AVX2 and FMA were just detected.
+        unsafe { shade_tile_avx2(ctx, rect, ids, out) };
+        return;
     }
+    let _ = level;
+    shade_tile_lanes::<Portable>(ctx, rect, ids, out)
 }
 
 /// [`shade_tile_lanes`] compiled for AVX2+FMA.
@@ -55,7 +58,6 @@ unsafe fn shade_tile_avx2(ctx: &ShadeContext, rect: TileRect, ids: &[u32], out: 
 fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, ids: &[u32], out: &mut [Vec3]) {
     let scene = &ctx.data.scene;
     let w = rect.width() as usize;
-    let mut gather = Gather::default();
     for j in 0..rect.height() as usize {
         let mut i = 0;
         while i < w {
@@ -69,18 +71,19 @@ fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, ids: &[u32], o
                 continue;
             }
             let (sx, sy) = (rect.x0 + i as u32, rect.y0 + j as u32);
-            let s = surfaces8::<V>(ctx.data, ctx.view, ctx.gouraud, lane_ids, sx, sy, &mut gather);
+            let s = surfaces8::<V>(ctx.data, ctx.view, ctx.gouraud, lane_ids, sx, sy);
             if s.lit.iter().any(|&b| b) {
-                let c = shade8::<V>(
-                    &s.geom,
-                    &s.mat,
-                    &scene.lights,
-                    scene.settings.specular,
-                    &mut |light, nrm, l, mask| match ctx.shadows {
-                        None => V::splat(1.0),
-                        Some(sh) => sh.visibility_lanes::<V>(light, &s.geom, nrm, l, mask),
-                    },
-                );
+                let (lights, model) = (&scene.lights, scene.settings.specular);
+                // Two instantiations: without shadows `V_j = 1` is a constant the compiler
+                // folds away.
+                let c = match ctx.shadows {
+                    None => shade8::<V>(&s.geom, &s.mat, lights, model, &mut |_, _, _, _| {
+                        V::splat(1.0)
+                    }),
+                    Some(sh) => shade8::<V>(&s.geom, &s.mat, lights, model, &mut |j, nrm, l, m| {
+                        sh.visibility_lanes::<V>(j, &s.geom, nrm, l, m)
+                    }),
+                };
                 let (r, g, b) = (c.x.to_array(), c.y.to_array(), c.z.to_array());
                 for lane in 0..n {
                     row[lane] = if s.lit[lane] {

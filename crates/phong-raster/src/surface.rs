@@ -91,7 +91,7 @@ pub fn ray_sphere_hit(o_minus_c: Vec3, d: Vec3, r2: f32, c0: f32) -> Option<f32>
     let b = -f.dot(d);
     let g = f + d * (b / a);
     let disc = r2 - g.dot(g);
-    if !(disc >= 0.0) {
+    if disc.is_nan() || disc < 0.0 {
         return None;
     }
     let root = (a * disc).sqrt();
@@ -106,7 +106,14 @@ pub fn ray_sphere_hit(o_minus_c: Vec3, d: Vec3, r2: f32, c0: f32) -> Option<f32>
 /// The surface sample `(i, j)` shows, given the primitive id there and this frame's Gouraud
 /// vertex colours.
 #[inline]
-pub fn surface(data: &SceneData, view: &View, gouraud: &[Vec3], id: u32, i: u32, j: u32) -> Surface {
+pub fn surface(
+    data: &SceneData,
+    view: &View,
+    gouraud: &[Vec3],
+    id: u32,
+    i: u32,
+    j: u32,
+) -> Surface {
     let Some(prim) = data.primitive(id) else {
         return Surface::Background;
     };

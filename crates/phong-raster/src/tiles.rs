@@ -24,6 +24,11 @@ pub struct TileGrid {
     pub grid_w: u32,
     /// Samples down the whole grid.
     pub grid_h: u32,
+    /// `log2(tile_w)` where the width is a power of two (binning divides a lot: a shift is
+    /// far cheaper than an integer division).
+    shift_w: Option<u32>,
+    /// `log2(tile_h)` likewise.
+    shift_h: Option<u32>,
 }
 
 /// The samples `[x0, x1) × [y0, y1)` of one tile.
@@ -62,6 +67,8 @@ impl TileGrid {
             tiles_y: grid_h.div_ceil(tile_h),
             grid_w,
             grid_h,
+            shift_w: tile_w.is_power_of_two().then(|| tile_w.trailing_zeros()),
+            shift_h: tile_h.is_power_of_two().then(|| tile_h.trailing_zeros()),
         }
     }
 
@@ -87,13 +94,23 @@ impl TileGrid {
     /// The tile holding sample column `i` (clamped to the grid).
     #[inline]
     pub fn tile_x(&self, i: i32) -> u32 {
-        (i.max(0) as u32 / self.tile_w).min(self.tiles_x - 1)
+        let i = i.max(0) as u32;
+        let t = match self.shift_w {
+            Some(s) => i >> s,
+            None => i / self.tile_w,
+        };
+        t.min(self.tiles_x - 1)
     }
 
     /// The tile holding sample row `j` (clamped to the grid).
     #[inline]
     pub fn tile_y(&self, j: i32) -> u32 {
-        (j.max(0) as u32 / self.tile_h).min(self.tiles_y - 1)
+        let j = j.max(0) as u32;
+        let t = match self.shift_h {
+            Some(s) => j >> s,
+            None => j / self.tile_h,
+        };
+        t.min(self.tiles_y - 1)
     }
 }
 

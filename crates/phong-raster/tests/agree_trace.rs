@@ -77,3 +77,11 @@ fn mesh_without_normals_is_faceted_in_both() {
     }
     check(s, Edges::Triangles);
 }
+
+/// A textured ground mesh that runs behind the camera: the near plane clips its triangles,
+/// and the checkerboard's texture coordinates are interpolated perspective-correctly (the
+/// tracer interpolates them with its ray's barycentrics, the rasterizer with its own rays').
+#[test]
+fn clipped_textured_ground_mesh() {
+    check(common::textured_ground_scene(320, 240), Edges::Objects);
+}

@@ -223,7 +223,14 @@ fn energy(m: &Material, places: &Places<'_>, out: &mut Vec<Warning>) {
 /// Whether the mesh surrounds `p`: rays from `p` along all six axis directions hit it. An open
 /// mesh such as a terrain under the light lets at least one of them out.
 fn enclosed(mesh: &phong_model::Mesh, p: Vec3) -> bool {
-    const AXES: [Vec3; 6] = [Vec3::X, Vec3::NEG_X, Vec3::Y, Vec3::NEG_Y, Vec3::Z, Vec3::NEG_Z];
+    const AXES: [Vec3; 6] = [
+        Vec3::X,
+        Vec3::NEG_X,
+        Vec3::Y,
+        Vec3::NEG_Y,
+        Vec3::Z,
+        Vec3::NEG_Z,
+    ];
     AXES.iter().all(|&d| {
         mesh.triangles.iter().any(|t| {
             let [a, b, c] = t.map(|i| mesh.positions[i as usize]);

@@ -137,13 +137,15 @@ pub(crate) fn load_obj(
     warnings.extend(libs.warnings);
     let mut materials = Vec::with_capacity(libs.materials.len());
     for (m, origin) in libs.materials.iter().zip(&libs.origins) {
-        materials.push(to_material(m, origin, textures, &mut warnings).map_err(|e| match e {
-            ObjError::Broken(at, message) => ObjError::Broken(
-                Location::file(file),
-                format!("its material library {at}: {message}"),
-            ),
-            other => other,
-        })?);
+        materials.push(
+            to_material(m, origin, textures, &mut warnings).map_err(|e| match e {
+                ObjError::Broken(at, message) => ObjError::Broken(
+                    Location::file(file),
+                    format!("its material library {at}: {message}"),
+                ),
+                other => other,
+            })?,
+        );
     }
     if options.materials {
         let mut reported = Vec::new();

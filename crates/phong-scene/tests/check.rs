@@ -62,9 +62,16 @@ fn light_enclosed_by_mesh() {
     std::fs::write(dir.path().join("cube.obj"), CUBE_OBJ).unwrap();
     let text = "[[light]]\ntype = \"point\"\nposition = [0.5, 0.5, 0.5]\n\n\
                 [[object]]\ntype = \"mesh\"\nfile = \"cube.obj\"\n";
-    let l = load_str(text, &dir.path().join("scene.toml"), &LoadOptions::default()).unwrap();
+    let l = load_str(
+        text,
+        &dir.path().join("scene.toml"),
+        &LoadOptions::default(),
+    )
+    .unwrap();
     assert!(
-        messages(&l).iter().any(|m| m.contains("enclosed by the mesh")),
+        messages(&l)
+            .iter()
+            .any(|m| m.contains("enclosed by the mesh")),
         "{:?}",
         messages(&l)
     );
@@ -79,7 +86,9 @@ fn light_over_open_mesh_is_not_warned() {
                 [[object]]\ntype = \"mesh\"\nfile = \"mapped.obj\"\n";
     let l = load_str(text, &data().join("scene.toml"), &LoadOptions::default()).unwrap();
     assert!(
-        !messages(&l).iter().any(|m| m.contains("enclosed by the mesh")),
+        !messages(&l)
+            .iter()
+            .any(|m| m.contains("enclosed by the mesh")),
         "{:?}",
         messages(&l)
     );

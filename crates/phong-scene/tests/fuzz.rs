@@ -148,7 +148,10 @@ fn truncated_obj_and_mtl() {
             Ok(_) => {}
             Err(e) => {
                 let m = e.to_string();
-                assert!(m.contains("mapped.obj") && m.contains("map_"), "MTL cut at {i}: {m}");
+                assert!(
+                    m.contains("mapped.obj") && m.contains("map_"),
+                    "MTL cut at {i}: {m}"
+                );
             }
         }
     }

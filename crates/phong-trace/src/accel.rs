@@ -5,6 +5,7 @@
 use crate::binning::BuildPrim;
 use crate::build::build;
 use crate::bvh::Node8;
+use crate::leaf::{self, TriBlock};
 use crate::packet::RayPacket;
 use crate::primitives::{plane, LeafPrim, PlaneData};
 use crate::ray::{Hit, Ray, NO_HIT};
@@ -44,6 +45,7 @@ const SPHERE_BOX_PAD: f32 = 4.0 * f32::EPSILON;
 pub struct Accel {
     pub(crate) nodes: Vec<Node8>,
     pub(crate) prims: Vec<LeafPrim>,
+    pub(crate) blocks: Vec<TriBlock>,
     pub(crate) planes: Vec<PlaneData>,
     pub(crate) tri_count: u32,
     pub(crate) meshes: Vec<Arc<Mesh>>,
@@ -103,6 +105,7 @@ impl Accel {
         let mut accel = Accel {
             nodes: Vec::new(),
             prims: Vec::new(),
+            blocks: Vec::new(),
             planes,
             tri_count,
             meshes,
@@ -114,11 +117,13 @@ impl Accel {
         };
         let start = Instant::now();
         let mut build_prims = accel.build_prims();
-        accel.nodes = build(&mut build_prims);
-        accel.prims = build_prims
-            .par_iter()
-            .map(|b| accel.leaf_prim(b.id()))
-            .collect();
+        let mut nodes = build(&mut build_prims);
+        let ids: Vec<u32> = build_prims.par_iter().map(|b| b.id()).collect();
+        drop(build_prims);
+        let (blocks, rest) = leaf::pack(&mut nodes, &ids, tri_count, |id| accel.leaf_prim(id));
+        accel.nodes = nodes;
+        accel.blocks = blocks;
+        accel.prims = rest;
         accel.build_ms = start.elapsed().as_secs_f64() * 1e3;
         Ok(accel)
     }
@@ -196,7 +201,7 @@ impl Accel {
             // SAFETY: as in `intersect`.
             return unsafe { crate::avx2::intersect_packet(self, packet) };
         }
-        crate::packet::closest::<crate::lanes::Soft8>(self, packet)
+        crate::packet_walk::closest::<crate::lanes::Soft8>(self, packet)
     }
 
     /// The occluded rays of a packet, as bits.
@@ -206,7 +211,39 @@ impl Accel {
             // SAFETY: as in `intersect`.
             return unsafe { crate::avx2::occluded_packet(self, packet) };
         }
-        crate::packet::any::<crate::lanes::Soft8>(self, packet)
+        crate::packet_walk::any::<crate::lanes::Soft8>(self, packet)
+    }
+
+    /// The primary rays of one sample of a block, in a packet.
+    pub(crate) fn primary_packet(
+        &self,
+        cam: &phong_model::camera::CameraRays,
+        strata: &crate::sampling::Strata,
+        block: &crate::block::Block,
+        sample: u32,
+        packet: &mut RayPacket,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if self.simd == SimdLevel::Avx2 {
+            // SAFETY: as in `intersect`.
+            return unsafe { crate::avx2::primary_packet(cam, strata, block, sample, packet) };
+        }
+        crate::block::primary_packet::<crate::lanes::Soft8>(cam, strata, block, sample, packet)
+    }
+
+    /// The shadow rays of a block's hits towards its lights, in packets.
+    pub(crate) fn block_visibility(
+        &self,
+        lights: &[phong_model::Light],
+        hits: &crate::shadow::HitLanes,
+        packet: &mut RayPacket,
+    ) -> crate::shadow::Visibility {
+        #[cfg(target_arch = "x86_64")]
+        if self.simd == SimdLevel::Avx2 {
+            // SAFETY: as in `intersect`.
+            return unsafe { crate::avx2::block_visibility(self, lights, hits, packet) };
+        }
+        crate::shadow::block_visibility::<crate::lanes::Soft8>(self, lights, hits, packet)
     }
 
     /// How many primitives there are (triangles, spheres and planes).
@@ -253,6 +290,7 @@ impl Accel {
     pub fn memory_bytes(&self) -> u64 {
         (self.nodes.len() * std::mem::size_of::<Node8>()
             + self.prims.len() * std::mem::size_of::<LeafPrim>()
+            + self.blocks.len() * std::mem::size_of::<TriBlock>()
             + self.planes.len() * std::mem::size_of::<PlaneData>()
             + self.tri_offsets.len() * std::mem::size_of::<u32>()) as u64
     }
@@ -267,20 +305,55 @@ impl Accel {
     /// TEMP: tree statistics.
     pub fn debug_tree(&self) -> String {
         use crate::bvh::{is_leaf, leaf_range, EMPTY};
-        let mut leaves = 0usize; let mut leaf_prims = 0usize; let mut inner_children = 0usize;
-        let mut maxd = 0; let mut sah = 0f64;
-        let area = |n: &Node8, i: usize| { let e = [n.bounds[1].0[i]-n.bounds[0].0[i], n.bounds[3].0[i]-n.bounds[2].0[i], n.bounds[5].0[i]-n.bounds[4].0[i]]; (e[0]*e[1]+e[1]*e[2]+e[2]*e[0]) as f64 };
+        let _ = &self.blocks;
+        let mut leaves = 0usize;
+        let mut leaf_prims = 0usize;
+        let mut inner_children = 0usize;
+        let mut maxd = 0;
+        let mut sah = 0f64;
+        let area = |n: &Node8, i: usize| {
+            let e = [
+                n.bounds[1].0[i] - n.bounds[0].0[i],
+                n.bounds[3].0[i] - n.bounds[2].0[i],
+                n.bounds[5].0[i] - n.bounds[4].0[i],
+            ];
+            (e[0] * e[1] + e[1] * e[2] + e[2] * e[0]) as f64
+        };
         let mut root_area = 0f64;
-        for i in 0..8 { if self.nodes[0].child[i] != EMPTY { root_area = root_area.max(area(&self.nodes[0], i)); } }
+        for i in 0..8 {
+            if self.nodes[0].child[i] != EMPTY {
+                root_area = root_area.max(area(&self.nodes[0], i));
+            }
+        }
         let mut stack = vec![(0u32, 1usize)];
         while let Some((r, d)) = stack.pop() {
             maxd = maxd.max(d);
             let n = &self.nodes[r as usize];
-            for i in 0..8 { let c = n.child[i]; if c == EMPTY { continue; }
+            for i in 0..8 {
+                let c = n.child[i];
+                if c == EMPTY {
+                    continue;
+                }
                 let a = area(n, i) / root_area;
-                if is_leaf(c) { leaves += 1; leaf_prims += leaf_range(c).len(); sah += a * leaf_range(c).len() as f64; }
-                else { inner_children += 1; sah += a; stack.push((c, d + 1)); } }
+                if is_leaf(c) {
+                    leaves += 1;
+                    leaf_prims += leaf_range(c).len();
+                    sah += a * leaf_range(c).len() as f64;
+                } else {
+                    inner_children += 1;
+                    sah += a;
+                    stack.push((c, d + 1));
+                }
+            }
         }
-        format!("nodes {} leaves {} avg leaf {:.2} inner children {} max depth {} sah {:.1}", self.nodes.len(), leaves, leaf_prims as f64 / leaves as f64, inner_children, maxd, sah)
+        format!(
+            "nodes {} leaves {} avg leaf {:.2} inner children {} max depth {} sah {:.1}",
+            self.nodes.len(),
+            leaves,
+            leaf_prims as f64 / leaves as f64,
+            inner_children,
+            maxd,
+            sah
+        )
     }
 }

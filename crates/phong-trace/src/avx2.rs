@@ -188,7 +188,7 @@ pub(crate) unsafe fn occluded(accel: &Accel, ray: &Ray) -> bool {
 /// The CPU must support AVX2.
 #[target_feature(enable = "avx2")]
 pub(crate) unsafe fn intersect_packet(accel: &Accel, packet: &mut RayPacket) {
-    crate::packet::closest::<Avx8>(accel, packet)
+    crate::packet_walk::closest::<Avx8>(accel, packet)
 }
 
 /// Occlusion of a packet, AVX2 lanes; returns the occluded rays as bits.
@@ -197,5 +197,34 @@ pub(crate) unsafe fn intersect_packet(accel: &Accel, packet: &mut RayPacket) {
 /// The CPU must support AVX2.
 #[target_feature(enable = "avx2")]
 pub(crate) unsafe fn occluded_packet(accel: &Accel, packet: &RayPacket) -> u64 {
-    crate::packet::any::<Avx8>(accel, packet)
+    crate::packet_walk::any::<Avx8>(accel, packet)
+}
+
+/// A block's shadow rays, built and cast with AVX2 lanes.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[target_feature(enable = "avx2")]
+pub(crate) unsafe fn block_visibility(
+    accel: &Accel,
+    lights: &[phong_model::Light],
+    hits: &crate::shadow::HitLanes,
+    packet: &mut RayPacket,
+) -> crate::shadow::Visibility {
+    crate::shadow::block_visibility::<Avx8>(accel, lights, hits, packet)
+}
+
+/// A block's primary rays, computed with AVX2 lanes.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[target_feature(enable = "avx2")]
+pub(crate) unsafe fn primary_packet(
+    cam: &phong_model::camera::CameraRays,
+    strata: &crate::sampling::Strata,
+    block: &crate::block::Block,
+    sample: u32,
+    packet: &mut RayPacket,
+) {
+    crate::block::primary_packet::<Avx8>(cam, strata, block, sample, packet)
 }

@@ -8,11 +8,8 @@
 use glam::{Vec3A, Vec4};
 use rayon::prelude::*;
 
-/// The most bins per axis (large ranges).
+/// Bins per axis for large ranges.
 pub(crate) const BINS: usize = 32;
-
-/// The fewest bins per axis (small ranges get one bin per primitive, at least this many).
-const MIN_BINS: usize = 4;
 
 /// Ranges at least this long are binned in parallel chunks.
 const PARALLEL_BINNING: usize = 1 << 16;
@@ -150,9 +147,7 @@ struct BinMap {
 }
 
 impl BinMap {
-    fn new(centroids: &Aabb, prims: usize) -> BinMap {
-        // Binning cost grows with the bin count; a few primitives need no more bins than they are.
-        let count = prims.clamp(MIN_BINS, BINS);
+    fn new(centroids: &Aabb, count: usize) -> BinMap {
         let extent = centroids.hi - centroids.lo;
         // Just under `count`, so the largest centroid lands in the last bin, not past it.
         let scale = Vec3A::select(
@@ -180,20 +175,18 @@ impl BinMap {
     }
 }
 
-/// Per axis and bin: the box of the primitives and their count (bins past `count` unused).
+/// Per axis and bin: the box of the primitives and their count.
 #[derive(Clone, Copy, Debug)]
-struct Bins {
-    boxes: [[Aabb; BINS]; 3],
-    counts: [[u32; BINS]; 3],
-    count: usize,
+struct Bins<const N: usize> {
+    boxes: [[Aabb; N]; 3],
+    counts: [[u32; N]; 3],
 }
 
-impl Bins {
-    fn new(count: usize) -> Bins {
+impl<const N: usize> Bins<N> {
+    fn new() -> Self {
         Bins {
-            boxes: [[Aabb::EMPTY; BINS]; 3],
-            counts: [[0; BINS]; 3],
-            count,
+            boxes: [[Aabb::EMPTY; N]; 3],
+            counts: [[0; N]; 3],
         }
     }
 
@@ -201,16 +194,16 @@ impl Bins {
         for p in prims {
             let (lo, hi) = (p.lo(), p.hi());
             let idx = map.bins(lo + hi);
-            for axis in 0..3 {
-                self.boxes[axis][idx[axis]].grow(lo, hi);
-                self.counts[axis][idx[axis]] += 1;
+            for (axis, &i) in idx.iter().enumerate() {
+                self.boxes[axis][i].grow(lo, hi);
+                self.counts[axis][i] += 1;
             }
         }
     }
 
-    fn merge(mut self, o: Bins) -> Bins {
+    fn merge(mut self, o: Self) -> Self {
         for axis in 0..3 {
-            for i in 0..self.count {
+            for i in 0..N {
                 self.boxes[axis][i] = self.boxes[axis][i].union(&o.boxes[axis][i]);
                 self.counts[axis][i] += o.counts[axis][i];
             }
@@ -219,35 +212,64 @@ impl Bins {
     }
 }
 
-/// The best SAH split of a range: primitives whose centroid falls in bins `0..=bin` of `axis`
-/// go left.
+/// Where a split puts the primitives of a range.
+#[derive(Clone, Copy, Debug)]
+enum Rule {
+    /// Centroids in bins `0..=bin` of `axis` go left.
+    Binned {
+        axis: usize,
+        bin: usize,
+        map: BinMap,
+    },
+    /// The `left` smallest centroids along `axis` go left (exact SAH of small ranges).
+    Sorted { axis: usize, left: usize },
+}
+
+/// The best SAH split of a range.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct SahSplit {
-    axis: usize,
-    bin: usize,
-    map: BinMap,
+    rule: Rule,
     /// `TRAVERSAL_COST + (A_L·n_L + A_R·n_R) / A`, in units of one primitive test.
     pub cost: f32,
 }
 
-/// The cheapest binned split of `prims` (with bounds `rb`), or `None` where every centroid
-/// falls into one bin.
+/// The cheapest split of `prims` (with bounds `rb`), or `None` where all centroids coincide
+/// (or fall into one bin). Ranges up to [`crate::sweep::SWEEP_MAX`] are swept exactly; larger
+/// ones are binned, with more bins for larger ranges (16 or 32).
 pub(crate) fn find_split(prims: &[BuildPrim], rb: &RangeBounds) -> Option<SahSplit> {
-    let map = BinMap::new(&rb.centroids, prims.len());
-    let nb = map.count;
-    let mut bins = Bins::new(nb);
-    if prims.len() >= PARALLEL_BINNING {
-        bins = prims
+    if prims.len() <= crate::sweep::SWEEP_MAX {
+        let (axis, left, cost) = crate::sweep::find(prims, rb)?;
+        return Some(SahSplit {
+            rule: Rule::Sorted { axis, left },
+            cost,
+        });
+    }
+    if prims.len() <= LARGE_RANGE {
+        find_binned::<{ BINS / 2 }>(prims, rb)
+    } else {
+        find_binned::<BINS>(prims, rb)
+    }
+}
+
+/// Ranges above this many primitives get [`BINS`] bins, smaller ones half as many.
+const LARGE_RANGE: usize = 1024;
+
+fn find_binned<const N: usize>(prims: &[BuildPrim], rb: &RangeBounds) -> Option<SahSplit> {
+    let map = BinMap::new(&rb.centroids, N);
+    let bins = if prims.len() >= PARALLEL_BINNING {
+        prims
             .par_chunks(BINNING_CHUNK)
             .map(|c| {
-                let mut b = Bins::new(nb);
+                let mut b = Bins::<N>::new();
                 b.fill(&map, c);
                 b
             })
-            .reduce(|| Bins::new(nb), Bins::merge);
+            .reduce(Bins::new, Bins::merge)
     } else {
-        bins.fill(&map, prims);
-    }
+        let mut b = Bins::<N>::new();
+        b.fill(&map, prims);
+        b
+    };
     let parent_area = rb.bounds.half_area().max(f32::MIN_POSITIVE);
     let mut best: Option<SahSplit> = None;
     for axis in 0..3 {
@@ -255,10 +277,10 @@ pub(crate) fn find_split(prims: &[BuildPrim], rb: &RangeBounds) -> Option<SahSpl
             continue;
         }
         // Sweep from the right: the cost of everything right of each boundary.
-        let mut right_cost = [0f32; BINS];
+        let mut right_cost = [0f32; N];
         let mut acc = Aabb::EMPTY;
         let mut count = 0u32;
-        for i in (1..nb).rev() {
+        for i in (1..N).rev() {
             acc = acc.union(&bins.boxes[axis][i]);
             count += bins.counts[axis][i];
             right_cost[i] = if count > 0 {
@@ -269,7 +291,7 @@ pub(crate) fn find_split(prims: &[BuildPrim], rb: &RangeBounds) -> Option<SahSpl
         }
         let mut acc = Aabb::EMPTY;
         let mut count = 0u32;
-        for i in 0..nb - 1 {
+        for i in 0..N - 1 {
             acc = acc.union(&bins.boxes[axis][i]);
             count += bins.counts[axis][i];
             let right = right_cost[i + 1];
@@ -279,9 +301,7 @@ pub(crate) fn find_split(prims: &[BuildPrim], rb: &RangeBounds) -> Option<SahSpl
             let cost = TRAVERSAL_COST + (acc.half_area() * count as f32 + right) / parent_area;
             if best.is_none_or(|b| cost < b.cost) {
                 best = Some(SahSplit {
-                    axis,
-                    bin: i,
-                    map,
+                    rule: Rule::Binned { axis, bin: i, map },
                     cost,
                 });
             }
@@ -316,9 +336,17 @@ pub(crate) fn partition_sah(
     prims: &mut [BuildPrim],
     split: &SahSplit,
 ) -> (usize, RangeBounds, RangeBounds) {
-    partition(prims, |p| {
-        split.map.bin(p.centroid2(), split.axis) <= split.bin
-    })
+    match split.rule {
+        Rule::Binned { axis, bin, map } => {
+            partition(prims, |p| map.bin(p.centroid2(), axis) <= bin)
+        }
+        Rule::Sorted { axis, left } => {
+            // A stable sort, so equal centroids keep the order the sweep assumed.
+            prims.sort_by(|a, b| a.centroid2()[axis].total_cmp(&b.centroid2()[axis]));
+            let (l, r) = prims.split_at(left);
+            (left, RangeBounds::of(l), RangeBounds::of(r))
+        }
+    }
 }
 
 /// Splits at the median centroid of the widest centroid axis (the fallback for degenerate
@@ -339,5 +367,9 @@ pub(crate) fn partition_median(
     prims.select_nth_unstable_by(mid, |a, b| {
         a.centroid2()[axis].total_cmp(&b.centroid2()[axis])
     });
-    (mid, RangeBounds::of(&prims[..mid]), RangeBounds::of(&prims[mid..]))
+    (
+        mid,
+        RangeBounds::of(&prims[..mid]),
+        RangeBounds::of(&prims[mid..]),
+    )
 }

@@ -1,25 +1,24 @@
 //! One 8 × 8 block of pixels, traced as packets: per sample, the 64 primary rays go through the
-//! BVH together; then, per light, the shadow rays that shading will ask for go as one packet;
-//! then every pixel is shaded (`phong_model::shade`, reading the packet's answers) and its
-//! secondary rays, if any, are traced one by one.
+//! BVH together; then, per light, the shadow rays that shading will ask for go as one packet
+//! ([`crate::shadow`]); then every pixel is shaded (`phong_model::shade`, reading the packet's
+//! answers) and its secondary rays, if any, are traced one by one.
 //!
 //! Blocks are aligned to multiples of 8 in the image, and a pixel's colour depends only on its
 //! block, so [`crate::Tracer::trace_pixel`] gets exactly the bytes of a full render by tracing
 //! the block that holds the pixel.
 
-use crate::packet::{RayPacket, LANES, PACKET_SIZE};
+use crate::lanes::{Lanes8, F8};
+use crate::packet::{RayPacket, GROUPS, LANES, PACKET_SIZE};
 use crate::ray::Ray;
 use crate::sampling::Strata;
+use crate::shadow::{HitLanes, PACKET_LIGHTS};
 use crate::surface::SurfaceHit;
-use crate::whitted::{shadow_ray, shadow_request, Counters, Shader};
+use crate::whitted::{Counters, Shader};
 use phong_model::camera::CameraRays;
 use phong_model::{Color, Vec3};
 
 /// The side of a block, in pixels.
 pub(crate) const BLOCK: u32 = 8;
-
-/// Lights whose shadow rays go in packets (one bit each per pixel); others cast their own.
-const PACKET_LIGHTS: usize = 64;
 
 /// Where pixel `(lx, ly)` of a block sits in the packet: groups of 4 × 2 pixels, so the eight
 /// rays of a group are close together.
@@ -70,6 +69,59 @@ impl Block {
     }
 }
 
+/// Fills `packet` with the primary rays of `sample` for the pixels of `block`: the camera
+/// formula of `CameraRays::direction` in lanes, operation for operation (including glam's
+/// `normalize`, `v · (1 / |v|)`), so each ray is bit for bit the scalar one.
+#[inline(always)]
+pub(crate) fn primary_packet<V: Lanes8>(
+    cam: &CameraRays,
+    strata: &Strata,
+    block: &Block,
+    sample: u32,
+    packet: &mut RayPacket,
+) {
+    packet.active = 0;
+    let (one, two) = (V::splat(1.0), V::splat(2.0));
+    let eye = crate::lanes::V3::splat(cam.eye.to_array());
+    let (f, s, u) = (cam.forward, cam.right, cam.up);
+    let (t, a) = (V::splat(cam.tan_half_fov), V::splat(cam.aspect));
+    let (w, h) = (V::splat(cam.width), V::splat(cam.height));
+    for g in 0..GROUPS {
+        let (mut px, mut py) = (F8::default(), F8::default());
+        let mut bits = 0u32;
+        for l in 0..LANES {
+            let i = g * LANES + l;
+            if block.has(i) {
+                let (lx, ly) = pixel_of(i);
+                let (x, y) = (block.x0 + lx, block.y0 + ly);
+                let (ox, oy) = strata.offset(x, y, sample);
+                px.0[l] = x as f32 + ox;
+                py.0[l] = y as f32 + oy;
+                bits |= 1 << l;
+            }
+        }
+        if bits == 0 {
+            continue;
+        }
+        let sx = (two * V::load(&px) / w - one) * t * a;
+        let sy = (one - two * V::load(&py) / h) * t;
+        let comp = |fc: f32, sc: f32, uc: f32| V::splat(fc) + V::splat(sc) * sx + V::splat(uc) * sy;
+        let d = crate::lanes::V3 {
+            x: comp(f.x, s.x, u.x),
+            y: comp(f.y, s.y, u.y),
+            z: comp(f.z, s.z, u.z),
+        };
+        let r = one / d.dot(&d).sqrt();
+        let d = crate::lanes::V3 {
+            x: d.x * r,
+            y: d.y * r,
+            z: d.z * r,
+        };
+        let inf = V::splat(f32::INFINITY);
+        packet.set_group(g, &eye, &d, V::splat(0.0), inf, bits);
+    }
+}
+
 /// Traces every sample of every pixel of `block`; returns the averaged colours by packet ray
 /// index ([`lane_of`]); entries outside the block are unspecified.
 pub(crate) fn render_block(
@@ -80,42 +132,44 @@ pub(crate) fn render_block(
     counters: &Counters,
 ) -> [Color; PACKET_SIZE] {
     let mut sum = [Vec3::ZERO; PACKET_SIZE];
+    let mut packet = RayPacket::default();
+    let background = shader.scene.settings.background;
     for sample in 0..strata.samples {
-        let mut rays = [Ray::new(cam.eye, Vec3::Z); PACKET_SIZE];
-        let mut packet = RayPacket::default();
-        for (i, ray) in rays.iter_mut().enumerate() {
-            if block.has(i) {
-                let (lx, ly) = pixel_of(i);
-                let (x, y) = (block.x0 + lx, block.y0 + ly);
-                let (ox, oy) = strata.offset(x, y, sample);
-                ray.dir = cam.direction(x as f32 + ox, y as f32 + oy);
-                packet.set(i, ray);
-            }
-        }
+        shader
+            .accel
+            .primary_packet(cam, strata, block, sample, &mut packet);
+        let rays: [Ray; PACKET_SIZE] = std::array::from_fn(|i| packet.ray(i));
         shader.accel.intersect_packet(&mut packet);
         let mut surfaces: [Option<SurfaceHit>; PACKET_SIZE] = [None; PACKET_SIZE];
+        let mut hits = HitLanes::default();
         for (i, s) in surfaces.iter_mut().enumerate() {
             if block.has(i) {
                 *s = packet.hit(i).map(|h| shader.accel.surface(&rays[i], &h));
+                if let Some(s) = s {
+                    hits.set(i, s, &Shader::surface_point(&rays[i], s));
+                }
             }
         }
-        let (asked, visible) = if shader.shadows {
-            shadow_packets(shader, &rays, &surfaces, counters)
-        } else {
-            ([0; PACKET_SIZE], [0; PACKET_SIZE])
-        };
+        let vis = shader.shadows.then(|| {
+            shader
+                .accel
+                .block_visibility(&shader.scene.lights, &hits, &mut packet)
+        });
+        if let Some(v) = &vis {
+            counters.shadow.set(counters.shadow.get() + v.rays);
+        }
         for i in 0..PACKET_SIZE {
             let Some(s) = &surfaces[i] else {
                 if block.has(i) {
-                    sum[i] += shader.scene.settings.background;
+                    sum[i] += background;
                 }
                 continue;
             };
-            let (a, v) = (asked[i], visible[i]);
-            let mut known = |j: usize, _: &phong_model::LightSample| {
-                (j < PACKET_LIGHTS && a >> j & 1 == 1).then_some(v >> j & 1 == 1)
+            let known = |j: usize, _: &phong_model::LightSample| {
+                let v = vis.as_ref()?;
+                (j < PACKET_LIGHTS && v.asked[j] >> i & 1 == 1).then(|| v.visible[j] >> i & 1 == 1)
             };
-            sum[i] += shader.shade_hit(&rays[i], s, 1, counters, &mut known);
+            sum[i] += shader.shade_hit(&rays[i], s, 1, counters, known);
         }
     }
     if strata.samples > 1 {
@@ -123,47 +177,6 @@ pub(crate) fn render_block(
         sum.iter_mut().for_each(|c| *c /= n);
     }
     sum
-}
-
-/// Casts, one packet per light, the shadow rays shading will ask for; returns per pixel the
-/// lights asked (bit `j`) and those found visible.
-fn shadow_packets(
-    shader: &Shader<'_>,
-    rays: &[Ray; PACKET_SIZE],
-    surfaces: &[Option<SurfaceHit>; PACKET_SIZE],
-    counters: &Counters,
-) -> ([u64; PACKET_SIZE], [u64; PACKET_SIZE]) {
-    let mut asked = [0u64; PACKET_SIZE];
-    let mut visible = [0u64; PACKET_SIZE];
-    let points: [Option<phong_model::SurfacePoint>; PACKET_SIZE] =
-        std::array::from_fn(|i| surfaces[i].map(|s| Shader::surface_point(&rays[i], &s)));
-    for (j, light) in shader.scene.lights.iter().enumerate().take(PACKET_LIGHTS) {
-        let mut packet = RayPacket::default();
-        let mut pixel = [0u8; PACKET_SIZE];
-        let mut n = 0;
-        for i in 0..PACKET_SIZE {
-            let (Some(s), Some(p)) = (&surfaces[i], &points[i]) else {
-                continue;
-            };
-            if let Some(sample) = shadow_request(light, p) {
-                packet.set(n, &shadow_ray(s, &sample));
-                pixel[n] = i as u8;
-                asked[i] |= 1 << j;
-                n += 1;
-            }
-        }
-        if n == 0 {
-            continue;
-        }
-        counters.shadow.set(counters.shadow.get() + n as u64);
-        let blocked = shader.accel.occluded_packet(&packet);
-        for (k, &i) in pixel[..n].iter().enumerate() {
-            if blocked >> k & 1 == 0 {
-                visible[i as usize] |= 1 << j;
-            }
-        }
-    }
-    (asked, visible)
 }
 
 #[cfg(test)]
@@ -185,6 +198,33 @@ mod tests {
     }
 
     /// The block of pixel (21, 13) in a 22 × 14 image starts at (16, 8) and is 6 × 6.
+    /// The lanes' primary rays are bit for bit `CameraRays::direction` (4 jittered samples,
+    /// an oblique camera, a partial block).
+    #[test]
+    fn primary_lanes_match_the_camera() {
+        let cam = phong_model::Camera {
+            eye: Vec3::new(1.0, 2.0, 7.0),
+            target: Vec3::new(-0.3, 0.1, 0.0),
+            up: Vec3::Y,
+            fov: 0.9,
+        }
+        .rays(37, 21);
+        let strata = Strata::new(4);
+        let block = Block::containing(33, 17, 37, 21);
+        for sample in 0..4 {
+            let mut pk = RayPacket::default();
+            primary_packet::<crate::lanes::Soft8>(&cam, &strata, &block, sample, &mut pk);
+            for i in (0..PACKET_SIZE).filter(|&i| block.has(i)) {
+                let (lx, ly) = pixel_of(i);
+                let (x, y) = (block.x0 + lx, block.y0 + ly);
+                let (ox, oy) = strata.offset(x, y, sample);
+                let d = cam.direction(x as f32 + ox, y as f32 + oy);
+                assert_eq!(pk.ray(i), Ray::new(cam.eye, d), "pixel ({x}, {y})");
+            }
+            assert_eq!(pk.active.count_ones(), block.w * block.h);
+        }
+    }
+
     #[test]
     fn edge_blocks_are_clipped() {
         let b = Block::containing(21, 13, 22, 14);

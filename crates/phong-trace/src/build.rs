@@ -95,16 +95,13 @@ pub(crate) fn build(prims: &mut [BuildPrim]) -> Vec<Node8> {
 
 /// The bounds of all primitives (in parallel: exact min/max, so order does not matter).
 fn root_bounds(prims: &[BuildPrim]) -> RangeBounds {
-    prims
-        .par_chunks(1 << 14)
-        .map(RangeBounds::of)
-        .reduce(
-            || RangeBounds::EMPTY,
-            |a, b| RangeBounds {
-                bounds: a.bounds.union(&b.bounds),
-                centroids: a.centroids.union(&b.centroids),
-            },
-        )
+    prims.par_chunks(1 << 14).map(RangeBounds::of).reduce(
+        || RangeBounds::EMPTY,
+        |a, b| RangeBounds {
+            bounds: a.bounds.union(&b.bounds),
+            centroids: a.centroids.union(&b.centroids),
+        },
+    )
 }
 
 fn set_child(node: &mut Node8, i: usize, r: u32, b: &Aabb) {
@@ -135,8 +132,14 @@ fn expand(prims: &mut [BuildPrim], root: Candidate) -> Vec<Candidate> {
             Plan::Sah(s) => partition_sah(range, &s),
             _ => partition_median(range, &c.rb),
         };
-        debug_assert!(mid > 0 && mid < c.len(), "a split must leave both sides non-empty");
-        assert!(c.depth < MAX_DEPTH, "BVH depth bound exceeded: a builder bug");
+        debug_assert!(
+            mid > 0 && mid < c.len(),
+            "a split must leave both sides non-empty"
+        );
+        assert!(
+            c.depth < MAX_DEPTH,
+            "BVH depth bound exceeded: a builder bug"
+        );
         let (lp, rp) = range.split_at(mid);
         let left = Candidate::new(lp, c.start, l, c.depth + 1);
         let right = Candidate::new(rp, c.start + mid, r, c.depth + 1);

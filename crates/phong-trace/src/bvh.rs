@@ -18,11 +18,15 @@ pub(crate) const EMPTY: u32 = u32::MAX;
 /// Set in a child reference that is a leaf.
 const LEAF_BIT: u32 = 1 << 31;
 
+/// Set in a leaf reference whose triangles sit in a [`crate::leaf::TriBlock`] (else the leaf is
+/// a range of [`crate::primitives::LeafPrim`]s, which may hold spheres).
+const BLOCK_BIT: u32 = 1 << 30;
+
 /// Where a leaf's primitive count (minus one) sits in its reference.
 const COUNT_SHIFT: u32 = 27;
 
-/// The count field: 4 bits, so up to 16 primitives per leaf.
-const COUNT_MASK: u32 = 0xF;
+/// The count field: 3 bits, so up to 8 primitives per leaf ([`MAX_LEAF`]).
+const COUNT_MASK: u32 = 0x7;
 
 /// The most primitives a BVH can index: leaf starts have 27 bits.
 pub(crate) const MAX_PRIMS: usize = (1 << COUNT_SHIFT) - 1;
@@ -69,11 +73,30 @@ impl Node8 {
     }
 }
 
-/// The reference of a leaf holding `count` (1 to 16) primitives from `first`.
+/// The reference of a leaf holding `count` (1 to 8) primitives from `first`.
 #[inline]
 pub(crate) fn leaf_ref(first: usize, count: usize) -> u32 {
-    debug_assert!((1..=16).contains(&count) && first < MAX_PRIMS);
+    debug_assert!((1..=MAX_LEAF).contains(&count) && first < MAX_PRIMS);
     LEAF_BIT | ((count as u32 - 1) << COUNT_SHIFT) | first as u32
+}
+
+/// The reference of a leaf whose `count` triangles are triangle block `block`.
+#[inline]
+pub(crate) fn block_ref(block: usize, count: usize) -> u32 {
+    leaf_ref(block, count) | BLOCK_BIT
+}
+
+/// Whether a leaf reference points to a triangle block.
+#[inline(always)]
+pub(crate) fn is_block(r: u32) -> bool {
+    r & BLOCK_BIT != 0
+}
+
+/// The block index and triangle count of a block leaf.
+#[inline(always)]
+pub(crate) fn block_of(r: u32) -> (usize, usize) {
+    let range = leaf_range(r);
+    (range.start, range.len())
 }
 
 /// Whether a (non-empty) child reference is a leaf.
@@ -86,6 +109,7 @@ pub(crate) fn is_leaf(r: u32) -> bool {
 #[inline(always)]
 pub(crate) fn leaf_range(r: u32) -> std::ops::Range<usize> {
     let first = (r & ((1 << COUNT_SHIFT) - 1)) as usize;
+    // (For a block leaf this is the block index; see `block_of`.)
     let count = ((r >> COUNT_SHIFT) & COUNT_MASK) as usize + 1;
     first..first + count
 }
@@ -147,7 +171,10 @@ mod tests {
         assert!(is_leaf(r));
         assert_eq!(leaf_range(r), 123_456..123_461);
         assert!(!is_leaf(42));
-        assert_eq!(leaf_range(leaf_ref(MAX_PRIMS - 1, 16)).len(), 16);
+        assert_eq!(leaf_range(leaf_ref(MAX_PRIMS - 1, 8)).len(), 8);
+        let b = block_ref(77, 3);
+        assert!(is_leaf(b) && is_block(b) && !is_block(r));
+        assert_eq!(block_of(b), (77, 3));
     }
 
     /// Relocation moves node references and leaves leaves and empty slots alone.

@@ -78,7 +78,8 @@ impl Tracer {
             n: Vec3::ZERO,
         };
         let mut hits = vec![miss; (w * h) as usize];
-        let ray_of = |x: u32, y: u32| Ray::new(cam.eye, cam.direction(x as f32 + 0.5, y as f32 + 0.5));
+        let ray_of =
+            |x: u32, y: u32| Ray::new(cam.eye, cam.direction(x as f32 + 0.5, y as f32 + 0.5));
         let each_block = |by: usize, f: &mut dyn FnMut(&Block)| {
             for bx in 0..blocks_x {
                 f(&Block::containing(bx * BLOCK, by as u32 * BLOCK, w, h));

@@ -37,7 +37,7 @@ impl Strata {
         while (a + 1) * (a + 1) <= n {
             a += 1;
         }
-        while n % a != 0 {
+        while !n.is_multiple_of(a) {
             a -= 1;
         }
         Strata {

@@ -8,8 +8,9 @@
 //! all primitives, whatever order the boxes are visited in.
 
 use crate::accel::Accel;
-use crate::bvh::{is_leaf, leaf_range, Node8, Stack, MIN_X, WIDTH};
+use crate::bvh::{block_of, is_block, is_leaf, leaf_range, Node8, Stack, MIN_X, WIDTH};
 use crate::lanes::{Lanes8, F8, V3};
+use crate::leaf::SplatRay;
 use crate::primitives::{plane, sphere, triangle, LeafPrim};
 use crate::ray::{safe_recip, Hit, Ray, NO_HIT};
 
@@ -60,6 +61,16 @@ impl<V: Lanes8> NodeRay<V> {
 }
 
 #[inline(always)]
+fn o_arr(r: &Ray) -> [f32; 3] {
+    r.origin.to_array()
+}
+
+#[inline(always)]
+fn d_arr(r: &Ray) -> [f32; 3] {
+    r.dir.to_array()
+}
+
+#[inline(always)]
 fn v3(a: [f32; 3]) -> V3<f32> {
     V3 {
         x: a[0],
@@ -79,12 +90,9 @@ pub(crate) fn closest<V: Lanes8>(accel: &Accel, ray: &Ray) -> Option<Hit> {
         u: 0.0,
         v: 0.0,
     };
-    let accept = |t: f32, id: u32, best: &Hit| {
-        t > ray.tmin && t < ray.tmax && Hit::closer(t, id, best.t, best.prim)
-    };
     for pl in &accel.planes {
         let t = plane(&o, &d, &v3(pl.point), &v3(pl.normal));
-        if accept(t, pl.id, &best) {
+        if t > ray.tmin && t < ray.tmax && Hit::closer(t, pl.id, best.t, best.prim) {
             best = Hit {
                 t,
                 prim: pl.id,
@@ -94,57 +102,77 @@ pub(crate) fn closest<V: Lanes8>(accel: &Accel, ray: &Ray) -> Option<Hit> {
         }
     }
     if !accel.nodes.is_empty() {
-        let nr = NodeRay::<V>::new(ray);
-        let mut stack = Stack::<(f32, u32)>::new();
-        let mut cur = 0u32;
-        'walk: loop {
-            if is_leaf(cur) {
-                for p in &accel.prims[leaf_range(cur)] {
-                    if let Some((t, u, v)) = prim_hit(accel, p, &o, &d, ray.tmin) {
-                        if accept(t, p.id, &best) {
-                            best = Hit { t, prim: p.id, u, v };
-                        }
+        closest_from::<V>(accel, ray, 0, &mut best);
+    }
+    (best.prim != NO_HIT).then_some(best)
+}
+
+/// Improves `best` with the primitives under the node or leaf reference `start` (the packet
+/// traversal hands its last few rays over here).
+#[inline(always)]
+pub(crate) fn closest_from<V: Lanes8>(accel: &Accel, ray: &Ray, start: u32, best: &mut Hit) {
+    let o = v3(ray.origin.to_array());
+    let d = v3(ray.dir.to_array());
+    let accept = |t: f32, id: u32, best: &Hit| {
+        t > ray.tmin && t < ray.tmax && Hit::closer(t, id, best.t, best.prim)
+    };
+    let nr = NodeRay::<V>::new(ray);
+    let sr = SplatRay::<V>::new(o_arr(ray), d_arr(ray), ray.tmin, ray.tmax);
+    let mut stack = Stack::<(f32, u32)>::new();
+    let mut cur = start;
+    'walk: loop {
+        if is_leaf(cur) && is_block(cur) {
+            sr.closest(&accel.blocks[block_of(cur).0], best);
+        } else if is_leaf(cur) {
+            for p in &accel.prims[leaf_range(cur)] {
+                if let Some((t, u, v)) = prim_hit(accel, p, &o, &d, ray.tmin) {
+                    if accept(t, p.id, best) {
+                        *best = Hit {
+                            t,
+                            prim: p.id,
+                            u,
+                            v,
+                        };
                     }
-                }
-            } else {
-                let node = &accel.nodes[cur as usize];
-                let (mut mask, tnear) = nr.test(node, best.t);
-                if mask != 0 {
-                    let mut tn = F8::default();
-                    tnear.store(&mut tn);
-                    // Children nearest first: push the others farthest first, go on with the
-                    // nearest without a push.
-                    let mut hits = [(0f32, 0u32); WIDTH];
-                    let mut n = 0;
-                    while mask != 0 {
-                        let i = mask.trailing_zeros() as usize;
-                        mask &= mask - 1;
-                        let entry = (tn.0[i], node.child[i]);
-                        let mut k = n;
-                        while k > 0 && hits[k - 1].0 < entry.0 {
-                            hits[k] = hits[k - 1];
-                            k -= 1;
-                        }
-                        hits[k] = entry;
-                        n += 1;
-                    }
-                    hits[..n - 1].iter().for_each(|&h| stack.push(h));
-                    cur = hits[n - 1].1;
-                    continue 'walk;
                 }
             }
-            loop {
-                let Some((tn, r)) = stack.pop() else {
-                    break 'walk;
-                };
-                if tn <= best.t * FAR_PAD {
-                    cur = r;
-                    continue 'walk;
+        } else {
+            let node = &accel.nodes[cur as usize];
+            let (mut mask, tnear) = nr.test(node, best.t);
+            if mask != 0 {
+                let mut tn = F8::default();
+                tnear.store(&mut tn);
+                // Children nearest first: push the others farthest first, go on with the
+                // nearest without a push.
+                let mut hits = [(0f32, 0u32); WIDTH];
+                let mut n = 0;
+                while mask != 0 {
+                    let i = mask.trailing_zeros() as usize;
+                    mask &= mask - 1;
+                    let entry = (tn.0[i], node.child[i]);
+                    let mut k = n;
+                    while k > 0 && hits[k - 1].0 < entry.0 {
+                        hits[k] = hits[k - 1];
+                        k -= 1;
+                    }
+                    hits[k] = entry;
+                    n += 1;
                 }
+                hits[..n - 1].iter().for_each(|&h| stack.push(h));
+                cur = hits[n - 1].1;
+                continue 'walk;
+            }
+        }
+        loop {
+            let Some((tn, r)) = stack.pop() else {
+                break 'walk;
+            };
+            if tn <= best.t * FAR_PAD {
+                cur = r;
+                continue 'walk;
             }
         }
     }
-    (best.prim != NO_HIT).then_some(best)
 }
 
 /// Whether anything lies on `ray` strictly between `tmin` and `tmax`.
@@ -160,13 +188,27 @@ pub(crate) fn any<V: Lanes8>(accel: &Accel, ray: &Ray) -> bool {
     {
         return true;
     }
-    if accel.nodes.is_empty() {
-        return false;
-    }
+    !accel.nodes.is_empty() && any_from::<V>(accel, ray, 0)
+}
+
+/// Whether a primitive under the node or leaf reference `start` lies on `ray` inside its
+/// interval.
+#[inline(always)]
+pub(crate) fn any_from<V: Lanes8>(accel: &Accel, ray: &Ray, start: u32) -> bool {
+    let o = v3(ray.origin.to_array());
+    let d = v3(ray.dir.to_array());
+    let inside = |t: f32| t > ray.tmin && t < ray.tmax;
     let nr = NodeRay::<V>::new(ray);
+    let sr = SplatRay::<V>::new(o_arr(ray), d_arr(ray), ray.tmin, ray.tmax);
     let mut stack = Stack::<u32>::new();
-    stack.push(0);
+    stack.push(start);
     while let Some(cur) = stack.pop() {
+        if is_leaf(cur) && is_block(cur) {
+            if sr.any(&accel.blocks[block_of(cur).0]) {
+                return true;
+            }
+            continue;
+        }
         if is_leaf(cur) {
             for p in &accel.prims[leaf_range(cur)] {
                 if let Some((t, ..)) = prim_hit(accel, p, &o, &d, ray.tmin) {

@@ -34,7 +34,7 @@ pub fn geometry(scene: &Scene) -> Result<(), RenderError> {
         match o {
             Object::Sphere(s) => {
                 material("a sphere", i, s.material)?;
-                if !finite3(s.center) || !(s.radius.is_finite() && s.radius > 0.0) {
+                if !(finite3(s.center) && s.radius.is_finite() && s.radius > 0.0) {
                     return Err(invalid(format!(
                         "sphere (object {i}) needs a finite centre and a positive radius, has \
                          centre {} and radius {}",
@@ -46,7 +46,7 @@ pub fn geometry(scene: &Scene) -> Result<(), RenderError> {
             Object::Plane(p) => {
                 material("a plane", i, p.material)?;
                 let len = p.normal.length();
-                if !finite3(p.point) || !(len.is_finite() && len > 0.0) {
+                if !(finite3(p.point) && len.is_finite() && len > 0.0) {
                     return Err(invalid(format!(
                         "plane (object {i}) needs a finite point and a non-zero normal, has \
                          point {} and normal {}",
@@ -98,13 +98,21 @@ fn mesh(i: usize, m: &Mesh, materials: usize) -> Result<(), RenderError> {
     if let Some(k) = m.positions.iter().position(|p| !finite3(*p)) {
         return Err(invalid(format!("{name}: vertex {k} is not finite")));
     }
-    if let Some(k) = m.triangles.iter().position(|t| t.iter().any(|&v| v as usize >= n)) {
+    if let Some(k) = m
+        .triangles
+        .iter()
+        .position(|t| t.iter().any(|&v| v as usize >= n))
+    {
         return Err(invalid(format!(
             "{name}: triangle {k} {:?} indexes past its {n} vertices",
             m.triangles[k]
         )));
     }
-    if let Some(k) = m.triangle_materials.iter().position(|&t| t as usize >= materials) {
+    if let Some(k) = m
+        .triangle_materials
+        .iter()
+        .position(|&t| t as usize >= materials)
+    {
         return Err(invalid(format!(
             "{name}: triangle {k} uses material {}, but the scene has {materials}",
             m.triangle_materials[k]
@@ -139,7 +147,7 @@ pub fn settings(scene: &Scene) -> Result<(), RenderError> {
     let c = &scene.camera;
     let (f, r, u) = c.basis();
     let fov_ok = c.fov > 0.0 && c.fov < std::f32::consts::PI;
-    if !(f.is_finite() && r.is_finite() && u.is_finite() && c.eye.is_finite()) || !fov_ok {
+    if !(f.is_finite() && r.is_finite() && u.is_finite() && c.eye.is_finite() && fov_ok) {
         return Err(invalid(format!(
             "the camera (eye {}, target {}, up {}, fov {} rad) has no valid view: eye and \
              target must differ, up must not be parallel to the view, fov must be in (0°, 180°)",

@@ -13,7 +13,7 @@ use crate::accel::Accel;
 use crate::ray::{offset_epsilon, Ray};
 use crate::surface::SurfaceHit;
 use glam::Vec3;
-use phong_model::{shade, Color, Light, LightSample, Scene, ShadingMaterial, SurfacePoint};
+use phong_model::{shade, Color, LightSample, Scene, ShadingMaterial, SurfacePoint};
 use std::cell::Cell;
 
 /// Rays cast besides the primary ones, counted per worker and summed after the frame.
@@ -41,22 +41,6 @@ pub(crate) struct Shader<'a> {
     pub shadows: bool,
 }
 
-/// The light sample `shade` will ask visibility for at `point`, or `None` where it will not
-/// ask: the same gate as `phong_model::shade_terms` (a non-ambient light with `att·spot > 0`,
-/// a front face, `n·l > 0`). Used to cast shadow rays in packets ahead of shading; the
-/// visibility callback still answers any other request by casting its own ray.
-pub(crate) fn shadow_request(light: &Light, point: &SurfacePoint) -> Option<LightSample> {
-    if matches!(light, Light::Ambient(_)) {
-        return None;
-    }
-    let sample = light.sample(point.position)?;
-    if !(sample.factor > 0.0) {
-        return None;
-    }
-    let (n, front) = point.facing_normal();
-    (front && n.dot(sample.l) > 0.0).then_some(sample)
-}
-
 /// The shadow ray of `sample` at `s`: from `p + eps·n_f` (the geometric normal flipped to the
 /// light's side) along `l`, ending `eps` short of the light (never for a directional one).
 #[inline]
@@ -71,7 +55,11 @@ pub(crate) fn shadow_ray(s: &SurfaceHit, sample: &LightSample) -> Ray {
 /// side `dir` goes.
 #[inline]
 fn secondary_ray(p: Vec3, dir: Vec3, n_geom: Vec3, eps: f32) -> Ray {
-    let side = if dir.dot(n_geom) < 0.0 { -n_geom } else { n_geom };
+    let side = if dir.dot(n_geom) < 0.0 {
+        -n_geom
+    } else {
+        n_geom
+    };
     Ray::new(p + eps * side, dir)
 }
 
@@ -102,7 +90,7 @@ impl Shader<'_> {
             None => self.scene.settings.background,
             Some(hit) => {
                 let s = self.accel.surface(ray, &hit);
-                self.shade_hit(ray, &s, depth, counters, &mut |_, _| None)
+                self.shade_hit(ray, &s, depth, counters, |_, _| None)
             }
         }
     }
@@ -136,7 +124,7 @@ impl Shader<'_> {
         s: &SurfaceHit,
         depth: u32,
         counters: &Counters,
-        known: &mut dyn FnMut(usize, &LightSample) -> Option<bool>,
+        mut known: impl FnMut(usize, &LightSample) -> Option<bool>,
     ) -> Color {
         let point = Self::surface_point(ray, s);
         let settings = &self.scene.settings;
@@ -213,7 +201,10 @@ mod tests {
     fn snell_entering() {
         let d = Vec3::new(1.0, -1.0, 0.0).normalize();
         let t = refract(d, Vec3::Y, 1.5).expect("no TIR when entering");
-        assert!((t.x - std::f32::consts::FRAC_1_SQRT_2 / 1.5).abs() < 1e-6, "{t}");
+        assert!(
+            (t.x - std::f32::consts::FRAC_1_SQRT_2 / 1.5).abs() < 1e-6,
+            "{t}"
+        );
         assert!(t.y < 0.0);
     }
 

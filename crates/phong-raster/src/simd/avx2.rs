@@ -3,10 +3,10 @@
 //! # Safety
 //! Every method executes AVX, AVX2 or FMA instructions. A value of [`Avx`] is only ever made
 //! inside code reached through an `#[target_feature(enable = "avx2,fma")]` function that is
-//! called after `is_x86_feature_detected!` confirmed both features (see
-//! [`crate::shading::shade_tile`]): the type is private to the crate and that is the one place
-//! it is instantiated. The methods are `#[inline(always)]` so that, inlined there, the
-//! intrinsics compile to single instructions.
+//! called after `is_x86_feature_detected!` confirmed both features: the type is private to the
+//! crate, and it is instantiated only in `shading::shade_tile_avx2` and
+//! `shade8::shade_points_avx2`, each called only right after a detection. The methods are `#[inline(always)]` so that, inlined there, the intrinsics
+//! compile to single instructions.
 
 use super::{LaneMask, Lanes, LANES};
 use std::arch::x86_64::*;
@@ -120,6 +120,11 @@ impl Lanes for Avx {
         // SAFETY: see the module documentation; `a` has room for 8 floats.
         unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
         a
+    }
+    #[inline(always)]
+    fn from_fn(f: impl Fn(usize) -> f32) -> Self {
+        // SAFETY: see the module documentation.
+        Avx(unsafe { _mm256_setr_ps(f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7)) })
     }
     #[inline(always)]
     fn mul_add(self, b: Self, c: Self) -> Self {

@@ -32,7 +32,7 @@ const LOG_P: [f32; 9] = [
     -1.666_805_8e-1,
     2.000_071_4e-1,
     -2.499_999_4e-1,
-    3.333_333_1e-1,
+    3.333_333e-1,
 ];
 
 /// Cephes `exp2f` polynomial: `2^g − 1 = g·P(g)` for `g` in `[−½, ½]`, highest degree first.

@@ -1,5 +1,5 @@
 //! Eight-lane `f32` vectors for the shading pass: one trait ([`Lanes`]) with two implementations,
-//! AVX2+FMA ([`avx2::Avx`], chosen at run time when the CPU has both) and a portable one
+//! AVX2+FMA (`avx2::Avx`, chosen at run time when the CPU has both) and a portable one
 //! ([`portable::Portable`], plain arrays, for every other CPU), plus the transcendental
 //! functions the formula needs ([`math`]).
 //!
@@ -31,7 +31,9 @@ impl Level {
     pub fn detect() -> Level {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
                 return Level::Avx2;
             }
         }
@@ -43,7 +45,9 @@ impl Level {
 pub const LANES: usize = 8;
 
 /// A per-lane boolean, the result of a comparison.
-pub trait LaneMask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
+pub trait LaneMask:
+    Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self>
+{
     /// Whether any lane is set.
     fn any(self) -> bool;
     /// The mask from eight booleans.
@@ -72,6 +76,9 @@ pub trait Lanes:
     fn load(a: &[f32; LANES]) -> Self;
     /// The lanes as an array.
     fn to_array(self) -> [f32; LANES];
+    /// Lane `i` is `f(i)`: built in registers (no round trip through memory, whose narrow
+    /// stores a wide load could not forward).
+    fn from_fn(f: impl Fn(usize) -> f32) -> Self;
     /// `self · b + c` (fused, one rounding, where the hardware has it).
     fn mul_add(self, b: Self, c: Self) -> Self;
     /// Square root, correctly rounded.
@@ -135,36 +142,6 @@ impl<V: Lanes> V3<V> {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
-    /// Component-wise sum.
-    #[inline(always)]
-    pub fn add(self, o: Self) -> Self {
-        V3 {
-            x: self.x + o.x,
-            y: self.y + o.y,
-            z: self.z + o.z,
-        }
-    }
-
-    /// Component-wise difference.
-    #[inline(always)]
-    pub fn sub(self, o: Self) -> Self {
-        V3 {
-            x: self.x - o.x,
-            y: self.y - o.y,
-            z: self.z - o.z,
-        }
-    }
-
-    /// Component-wise product (`⊙`).
-    #[inline(always)]
-    pub fn mul(self, o: Self) -> Self {
-        V3 {
-            x: self.x * o.x,
-            y: self.y * o.y,
-            z: self.z * o.z,
-        }
-    }
-
     /// `self · s + acc` per component (fused where the lanes fuse).
     #[inline(always)]
     pub fn mul_add_scalar(self, s: V, acc: Self) -> Self {
@@ -194,10 +171,52 @@ impl<V: Lanes> V3<V> {
             z: V::select(mask, a.z, b.z),
         }
     }
+}
 
+impl<V: Lanes> Add for V3<V> {
+    type Output = Self;
+    /// Component-wise sum.
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        V3 {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
+    }
+}
+
+impl<V: Lanes> Sub for V3<V> {
+    type Output = Self;
+    /// Component-wise difference.
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        V3 {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
+    }
+}
+
+impl<V: Lanes> Mul for V3<V> {
+    type Output = Self;
+    /// Component-wise product (`⊙`).
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        V3 {
+            x: self.x * o.x,
+            y: self.y * o.y,
+            z: self.z * o.z,
+        }
+    }
+}
+
+impl<V: Lanes> Neg for V3<V> {
+    type Output = Self;
     /// Negated.
     #[inline(always)]
-    pub fn neg(self) -> Self {
+    fn neg(self) -> Self {
         V3 {
             x: -self.x,
             y: -self.y,

@@ -20,29 +20,17 @@ pub struct PortableMask(pub [bool; LANES]);
 
 #[inline(always)]
 fn map(a: [f32; LANES], f: impl Fn(f32) -> f32) -> [f32; LANES] {
-    let mut r = [0.0; LANES];
-    for i in 0..LANES {
-        r[i] = f(a[i]);
-    }
-    r
+    a.map(f)
 }
 
 #[inline(always)]
 fn zip(a: [f32; LANES], b: [f32; LANES], f: impl Fn(f32, f32) -> f32) -> [f32; LANES] {
-    let mut r = [0.0; LANES];
-    for i in 0..LANES {
-        r[i] = f(a[i], b[i]);
-    }
-    r
+    std::array::from_fn(|i| f(a[i], b[i]))
 }
 
 #[inline(always)]
 fn cmp(a: [f32; LANES], b: [f32; LANES], f: impl Fn(f32, f32) -> bool) -> PortableMask {
-    let mut r = [false; LANES];
-    for i in 0..LANES {
-        r[i] = f(a[i], b[i]);
-    }
-    PortableMask(r)
+    PortableMask(std::array::from_fn(|i| f(a[i], b[i])))
 }
 
 macro_rules! binary {
@@ -73,11 +61,7 @@ impl BitAnd for PortableMask {
     type Output = PortableMask;
     #[inline(always)]
     fn bitand(self, o: Self) -> Self {
-        let mut r = self.0;
-        for i in 0..LANES {
-            r[i] &= o.0[i];
-        }
-        PortableMask(r)
+        PortableMask(std::array::from_fn(|i| self.0[i] & o.0[i]))
     }
 }
 
@@ -85,11 +69,7 @@ impl BitOr for PortableMask {
     type Output = PortableMask;
     #[inline(always)]
     fn bitor(self, o: Self) -> Self {
-        let mut r = self.0;
-        for i in 0..LANES {
-            r[i] |= o.0[i];
-        }
-        PortableMask(r)
+        PortableMask(std::array::from_fn(|i| self.0[i] | o.0[i]))
     }
 }
 
@@ -140,12 +120,12 @@ impl Lanes for Portable {
         self.0
     }
     #[inline(always)]
+    fn from_fn(f: impl Fn(usize) -> f32) -> Self {
+        Portable(std::array::from_fn(f))
+    }
+    #[inline(always)]
     fn mul_add(self, b: Self, c: Self) -> Self {
-        let mut r = [0.0; LANES];
-        for i in 0..LANES {
-            r[i] = self.0[i] * b.0[i] + c.0[i];
-        }
-        Portable(r)
+        Portable(std::array::from_fn(|i| self.0[i] * b.0[i] + c.0[i]))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -173,13 +153,9 @@ impl Lanes for Portable {
     }
     #[inline(always)]
     fn select(m: PortableMask, a: Self, b: Self) -> Self {
-        let mut r = b.0;
-        for i in 0..LANES {
-            if m.0[i] {
-                r[i] = a.0[i];
-            }
-        }
-        Portable(r)
+        Portable(std::array::from_fn(
+            |i| if m.0[i] { a.0[i] } else { b.0[i] },
+        ))
     }
     #[inline(always)]
     fn round(self) -> Self {
@@ -187,22 +163,16 @@ impl Lanes for Portable {
     }
     #[inline(always)]
     fn split_exponent(self) -> (Self, Self) {
-        let mut e = [0.0; LANES];
-        let mut m = [0.0; LANES];
-        for i in 0..LANES {
-            let bits = self.0[i].to_bits();
-            e[i] = ((bits >> MANTISSA_BITS) as i32 - EXPONENT_BIAS) as f32;
-            m[i] = f32::from_bits((bits & MANTISSA_MASK) | ONE_BITS);
-        }
+        let bits = self.0.map(f32::to_bits);
+        let e = bits.map(|b| ((b >> MANTISSA_BITS) as i32 - EXPONENT_BIAS) as f32);
+        let m = bits.map(|b| f32::from_bits((b & MANTISSA_MASK) | ONE_BITS));
         (Portable(e), Portable(m))
     }
     #[inline(always)]
     fn scale_pow2(self, n: Self) -> Self {
-        let mut r = [0.0; LANES];
-        for i in 0..LANES {
+        Portable(std::array::from_fn(|i| {
             let scale = f32::from_bits(((n.0[i] as i32 + EXPONENT_BIAS) as u32) << MANTISSA_BITS);
-            r[i] = self.0[i] * scale;
-        }
-        Portable(r)
+            self.0[i] * scale
+        }))
     }
 }

@@ -67,7 +67,12 @@ fn object_ids(tracer: &Tracer, scene: &Scene, edges: Edges) -> Vec<u32> {
     for y in 0..h {
         for x in 0..w {
             let ray = Ray::new(cam.eye, cam.direction(x as f32 + 0.5, y as f32 + 0.5));
-            ids.push(tracer.accel().intersect(&ray).map_or(u32::MAX, |hit| object(hit.prim)));
+            ids.push(
+                tracer
+                    .accel()
+                    .intersect(&ray)
+                    .map_or(u32::MAX, |hit| object(hit.prim)),
+            );
         }
     }
     ids
@@ -99,8 +104,9 @@ pub fn compare(
     let ids = object_ids(tracer, scene, edges);
     let silhouette = |x: u32, y: u32| {
         let c = ids[(y * w + x) as usize];
-        (y.saturating_sub(1)..(y + 2).min(h))
-            .any(|yy| (x.saturating_sub(1)..(x + 2).min(w)).any(|xx| ids[(yy * w + xx) as usize] != c))
+        (y.saturating_sub(1)..(y + 2).min(h)).any(|yy| {
+            (x.saturating_sub(1)..(x + 2).min(w)).any(|xx| ids[(yy * w + xx) as usize] != c)
+        })
     };
     let mut out = Agreement {
         pixels: (w * h) as usize,
@@ -123,4 +129,45 @@ pub fn compare(
         }
     }
     out
+}
+
+/// Per pixel, a bit per light that the tracer's shadow rays find blocked at the surface seen
+/// through the pixel centre (0 for the background and for lights that cannot light the point).
+pub fn shadow_masks(tracer: &Tracer, scene: &Scene) -> Vec<u64> {
+    let (w, h) = (scene.settings.width, scene.settings.height);
+    let cam = scene.camera.rays(w, h);
+    let accel = tracer.accel();
+    let mut masks = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let ray = Ray::new(cam.eye, cam.direction(x as f32 + 0.5, y as f32 + 0.5));
+            let mut mask = 0u64;
+            if let Some(hit) = accel.intersect(&ray) {
+                let s = accel.surface(&ray, &hit);
+                let eps = phong_trace::offset_epsilon(s.position);
+                for (j, light) in scene.lights.iter().enumerate().take(64) {
+                    let Some(sample) = light.sample(s.position) else {
+                        continue;
+                    };
+                    let n = s.geometric_normal;
+                    let n_f = if n.dot(sample.l) < 0.0 { -n } else { n };
+                    let shadow =
+                        Ray::segment(s.position + eps * n_f, sample.l, sample.distance - eps);
+                    if accel.occluded(&shadow) {
+                        mask |= 1 << j;
+                    }
+                }
+            }
+            masks.push(mask);
+        }
+    }
+    masks
+}
+
+/// Whether pixel `(x, y)` lies within `radius` pixels of a change of `values`.
+pub fn near_change(values: &[u64], w: u32, h: u32, x: u32, y: u32, radius: u32) -> bool {
+    let c = values[(y * w + x) as usize];
+    let (x0, x1) = (x.saturating_sub(radius), (x + radius + 1).min(w));
+    let (y0, y1) = (y.saturating_sub(radius), (y + radius + 1).min(h));
+    (y0..y1).any(|yy| (x0..x1).any(|xx| values[(yy * w + xx) as usize] != c))
 }

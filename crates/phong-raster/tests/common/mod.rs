@@ -23,10 +23,17 @@ pub fn uv_sphere(center: Vec3, radius: f32, slices: u32, stacks: u32, material: 
         let theta = std::f32::consts::PI * j as f32 / stacks as f32;
         for i in 0..=slices {
             let phi = 2.0 * std::f32::consts::PI * i as f32 / slices as f32;
-            let n = Vec3::new(theta.sin() * phi.cos(), theta.cos(), -theta.sin() * phi.sin());
+            let n = Vec3::new(
+                theta.sin() * phi.cos(),
+                theta.cos(),
+                -theta.sin() * phi.sin(),
+            );
             m.positions.push(center + radius * n);
             m.normals.push(n);
-            m.uvs.push(Vec2::new(i as f32 / slices as f32, 1.0 - j as f32 / stacks as f32));
+            m.uvs.push(Vec2::new(
+                i as f32 / slices as f32,
+                1.0 - j as f32 / stacks as f32,
+            ));
         }
     }
     let row = slices + 1;
@@ -124,8 +131,18 @@ pub fn spheres_scene(width: u32, height: u32) -> Scene {
         material("ground", Vec3::new(0.6, 0.6, 0.55), Vec3::splat(0.2), 16.0),
         material("red", Vec3::new(0.8, 0.15, 0.1), Vec3::splat(0.9), 64.0),
         material("green", Vec3::new(0.2, 0.7, 0.25), Vec3::splat(0.5), 8.0),
-        material("blue", Vec3::new(0.15, 0.25, 0.8), Vec3::new(1.0, 0.8, 0.6), 200.0),
-        material("gold", Vec3::new(0.75, 0.6, 0.2), Vec3::new(0.9, 0.8, 0.4), 32.0),
+        material(
+            "blue",
+            Vec3::new(0.15, 0.25, 0.8),
+            Vec3::new(1.0, 0.8, 0.6),
+            200.0,
+        ),
+        material(
+            "gold",
+            Vec3::new(0.75, 0.6, 0.2),
+            Vec3::new(0.9, 0.8, 0.4),
+            32.0,
+        ),
     ];
     s.materials[2].emission = Vec3::new(0.05, 0.0, 0.0);
     s.lights = all_lights();
@@ -154,7 +171,13 @@ pub fn spheres_scene(width: u32, height: u32) -> Scene {
             material: 3,
             two_sided: true,
         }),
-        Object::Mesh(Arc::new(uv_sphere(Vec3::new(-0.2, 0.45, 2.3), 0.45, 24, 12, 4))),
+        Object::Mesh(Arc::new(uv_sphere(
+            Vec3::new(-0.2, 0.45, 2.3),
+            0.45,
+            24,
+            12,
+            4,
+        ))),
     ];
     s
 }
@@ -169,4 +192,84 @@ pub fn with_mesh_shading(mut s: Scene, mode: ShadingMode) -> Scene {
         }
     }
     s
+}
+
+/// A square of side `2·half` in the plane `y = 0` as two triangles facing +y, with normals and
+/// texture coordinates repeating `repeat` times across it.
+pub fn ground_quad(half: f32, repeat: f32, material: u32) -> Mesh {
+    Mesh {
+        name: "ground".into(),
+        positions: vec![
+            Vec3::new(-half, 0.0, -half),
+            Vec3::new(half, 0.0, -half),
+            Vec3::new(half, 0.0, half),
+            Vec3::new(-half, 0.0, half),
+        ],
+        normals: vec![Vec3::Y; 4],
+        uvs: vec![
+            Vec2::new(0.0, 0.0),
+            Vec2::new(repeat, 0.0),
+            Vec2::new(repeat, repeat),
+            Vec2::new(0.0, repeat),
+        ],
+        // Counter-clockwise seen from above (+y).
+        triangles: vec![[0, 2, 1], [0, 3, 2]],
+        triangle_materials: vec![material; 2],
+        shading: ShadingMode::Phong,
+        two_sided: true,
+    }
+}
+
+/// An 8×8 checkerboard of two colours, linear RGB.
+pub fn checker(a: Vec3, b: Vec3) -> phong_model::Texture {
+    let texels = (0..64)
+        .map(|k| if (k % 8 + k / 8) % 2 == 0 { a } else { b })
+        .collect();
+    phong_model::Texture::new(8, 8, texels)
+}
+
+/// [`spheres_scene`] with its analytic ground plane replaced by a large mesh quad (which runs
+/// behind the camera, so the near plane clips it) with a checkerboard diffuse map.
+pub fn textured_ground_scene(width: u32, height: u32) -> Scene {
+    let mut s = spheres_scene(width, height);
+    s.materials[0].diffuse_map = Some(Arc::new(checker(Vec3::ONE, Vec3::splat(0.2))));
+    s.objects[0] = Object::Mesh(Arc::new(ground_quad(40.0, 20.0, 0)));
+    s
+}
+
+/// A closed, consistently oriented box (8 shared vertices, 12 triangles counter-clockwise from
+/// outside) with corner normals pointing out.
+pub fn closed_box(center: Vec3, half: f32, material: u32) -> Mesh {
+    let corners: Vec<Vec3> = (0..8)
+        .map(|k| {
+            Vec3::new(
+                if k & 1 == 0 { -1.0 } else { 1.0 },
+                if k & 2 == 0 { -1.0 } else { 1.0 },
+                if k & 4 == 0 { -1.0 } else { 1.0 },
+            )
+        })
+        .collect();
+    // Faces as quads (counter-clockwise from outside), split into two triangles each.
+    let quads = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    let triangles = quads
+        .iter()
+        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+        .collect::<Vec<_>>();
+    Mesh {
+        name: "box".into(),
+        positions: corners.iter().map(|c| center + half * *c).collect(),
+        normals: corners.iter().map(|c| c.normalize()).collect(),
+        uvs: Vec::new(),
+        triangle_materials: vec![material; triangles.len()],
+        triangles,
+        shading: ShadingMode::Phong,
+        two_sided: true,
+    }
 }

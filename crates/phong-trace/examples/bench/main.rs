@@ -62,9 +62,11 @@ fn parse_args() -> Result<Args, String> {
         }
     }
     if a.scene.as_os_str().is_empty() {
-        return Err("usage: bench SCENE.json [--analytic] [--threads N] [--frames N] \
+        return Err(
+            "usage: bench SCENE.json [--analytic] [--threads N] [--frames N] \
                     [--shadows on|off|both] [--embree] [--out image.ppm]"
-            .into());
+                .into(),
+        );
     }
     Ok(a)
 }
@@ -86,7 +88,7 @@ fn cpu_ms() -> f64 {
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
+    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
 }
 
 fn write_ppm(path: &PathBuf, image: &phong_model::Image) -> std::io::Result<()> {
@@ -108,7 +110,9 @@ fn single_rays(tracer: &Tracer) {
             (0..s.width)
                 .filter(|&x| {
                     let d = cam.direction(x as f32 + 0.5, y as f32 + 0.5);
-                    accel.intersect(&phong_trace::Ray::new(cam.eye, d)).is_some()
+                    accel
+                        .intersect(&phong_trace::Ray::new(cam.eye, d))
+                        .is_some()
                 })
                 .count()
         })
@@ -123,7 +127,11 @@ fn single_rays(tracer: &Tracer) {
 }
 
 fn run(args: &Args, base: Scene) -> Result<(), String> {
-    let name = args.scene.file_stem().and_then(|s| s.to_str()).unwrap_or("?");
+    let name = args
+        .scene
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("?");
     let kind = if args.analytic { "analytic" } else { "mesh" };
     let mut scene = base;
     for &shadows in &args.shadows {

@@ -18,7 +18,9 @@ fn parse_vec(rest: &str, line: usize) -> Result<Vec3, String> {
 
 /// A 1-based (or negative, relative) OBJ index to a 0-based one.
 fn index(s: &str, count: usize, line: usize) -> Result<u32, String> {
-    let i: i64 = s.parse().map_err(|_| format!("line {line}: bad index {s:?}"))?;
+    let i: i64 = s
+        .parse()
+        .map_err(|_| format!("line {line}: bad index {s:?}"))?;
     let k = if i < 0 { count as i64 + i } else { i - 1 };
     if k < 0 || k >= count as i64 {
         return Err(format!("line {line}: index {i} out of range"));
@@ -62,8 +64,8 @@ pub fn load(path: &Path, materials: &HashMap<String, u32>) -> Result<Mesh, Strin
             _ => {}
         }
     }
-    let aligned = normals.len() == positions.len()
-        && corners.iter().flatten().all(|&(v, vn)| v == vn);
+    let aligned =
+        normals.len() == positions.len() && corners.iter().flatten().all(|&(v, vn)| v == vn);
     let (positions, normals, triangles) = if aligned {
         let tris = corners.iter().map(|c| c.map(|(v, _)| v)).collect();
         (positions, normals, tris)

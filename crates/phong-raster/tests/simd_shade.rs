@@ -1,0 +1,241 @@
+//! The SIMD twin of `shade` against the normative scalar `phong_model::shade` on random inputs:
+//! every light type (with attenuation, ranges, per-light ambient, spot cutoff, soft edge and
+//! exponent), Phong and Blinn, one- and two-sided points, shininess from 0 to 512. A seeded
+//! loop of 20 000 groups of eight points; each channel must agree within a relative error of
+//! 1e-4 (relative to the larger of the value and 1e-3, since near 0 a relative bound means
+//! nothing). Both lane implementations are checked (AVX2+FMA where this CPU has it).
+
+use phong_model::light::SpotCone;
+use phong_model::{
+    shade, AmbientLight, Attenuation, DirectionalLight, Light, PointLight, ShadingMaterial,
+    SpecularModel, SpotLight, SurfacePoint, Vec3,
+};
+use phong_raster::shade8::{shade_points_at, Points8};
+use phong_raster::simd::Level;
+
+/// The largest relative difference allowed.
+const MAX_RELATIVE: f32 = 1e-4;
+/// Below this, differences are measured against it instead of the value.
+const FLOOR: f32 = 1e-3;
+/// Groups of eight points per check.
+const GROUPS: usize = 20_000;
+
+/// A small deterministic generator (xorshift64*), so the test needs no crate and never changes.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f32 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d);
+        (x >> 40) as f32 / (1u64 << 24) as f32
+    }
+    fn range(&mut self, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * self.next()
+    }
+    fn unit(&mut self) -> Vec3 {
+        loop {
+            let v = Vec3::new(
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            );
+            let l = v.length();
+            if l > 0.1 && l <= 1.0 {
+                return v / l;
+            }
+        }
+    }
+    fn color(&mut self) -> Vec3 {
+        Vec3::new(self.next(), self.next(), self.next())
+    }
+    fn point(&mut self) -> Vec3 {
+        Vec3::new(
+            self.range(-5.0, 5.0),
+            self.range(-5.0, 5.0),
+            self.range(-5.0, 5.0),
+        )
+    }
+    fn attenuation(&mut self) -> Attenuation {
+        Attenuation {
+            coefficients: [
+                self.range(0.2, 1.0),
+                self.range(0.0, 0.3),
+                self.range(0.0, 0.1),
+            ],
+            range: (self.next() < 0.3).then(|| self.range(2.0, 12.0)),
+        }
+    }
+}
+
+fn random_lights(r: &mut Rng) -> Vec<Light> {
+    let mut lights = vec![Light::Ambient(AmbientLight {
+        color: r.color() * 0.2,
+    })];
+    for k in 0..6 {
+        let light = match k % 3 {
+            0 => Light::Point(PointLight {
+                position: r.point(),
+                diffuse: r.color(),
+                specular: r.color(),
+                ambient: r.color() * 0.1,
+                attenuation: r.attenuation(),
+            }),
+            1 => Light::Directional(DirectionalLight {
+                direction: r.unit(),
+                diffuse: r.color(),
+                specular: r.color(),
+                ambient: Vec3::ZERO,
+            }),
+            _ => {
+                let mut cone = SpotCone::new(r.range(10.0, 90.0).to_radians());
+                if r.next() < 0.5 {
+                    cone.cos_inner = Some((cone.cos_cutoff.acos() * r.range(0.3, 0.9)).cos());
+                }
+                if r.next() < 0.5 {
+                    cone.exponent = r.range(0.0, 20.0);
+                }
+                let position = r.point();
+                // Aim roughly at the origin so that the cone covers some points.
+                let direction = (-position + r.unit() * 2.0).normalize();
+                Light::Spot(SpotLight {
+                    position,
+                    direction,
+                    diffuse: r.color(),
+                    specular: r.color(),
+                    ambient: r.color() * 0.1,
+                    attenuation: r.attenuation(),
+                    cone,
+                })
+            }
+        };
+        lights.push(light);
+    }
+    lights
+}
+
+fn random_points(r: &mut Rng) -> (Points8, Vec<(SurfacePoint, ShadingMaterial)>) {
+    let mut pts = Points8::default();
+    let mut scalar = Vec::new();
+    for lane in 0..8 {
+        let p = Vec3::new(r.range(-2.0, 2.0), r.range(-2.0, 2.0), r.range(-2.0, 2.0));
+        let point = SurfacePoint {
+            position: p,
+            normal: r.unit(),
+            view: r.unit(),
+            two_sided: r.next() < 0.7,
+        };
+        let shininess = match lane % 4 {
+            0 => 0.0,
+            1 => r.range(0.0, 2.0),
+            2 => r.range(1.0, 128.0),
+            _ => r.range(100.0, 512.0),
+        };
+        let m = ShadingMaterial {
+            ambient: r.color(),
+            diffuse: r.color(),
+            specular: if r.next() < 0.2 {
+                Vec3::ZERO
+            } else {
+                r.color()
+            },
+            shininess,
+            emission: r.color() * 0.1,
+        };
+        for (dst, v) in [
+            (&mut pts.position, point.position),
+            (&mut pts.normal, point.normal),
+            (&mut pts.view, point.view),
+            (&mut pts.ambient, m.ambient),
+            (&mut pts.diffuse, m.diffuse),
+            (&mut pts.specular, m.specular),
+            (&mut pts.emission, m.emission),
+        ] {
+            dst[0][lane] = v.x;
+            dst[1][lane] = v.y;
+            dst[2][lane] = v.z;
+        }
+        pts.shininess[lane] = m.shininess;
+        pts.two_sided[lane] = point.two_sided;
+        scalar.push((point, m));
+    }
+    (pts, scalar)
+}
+
+/// The largest relative error of `level`'s lanes against scalar `shade` over the random cases.
+fn worst_error(level: Level, model: SpecularModel, seed: u64) -> f32 {
+    let mut r = Rng(seed);
+    let mut worst = 0.0f32;
+    for _ in 0..GROUPS {
+        let lights = random_lights(&mut r);
+        let (pts, scalar) = random_points(&mut r);
+        let got = shade_points_at(level, &pts, &lights, model);
+        for (lane, (point, m)) in scalar.iter().enumerate() {
+            let want = shade(point, m, &lights, model, &mut |_, _| true);
+            for c in 0..3 {
+                let (g, w) = (got[c][lane], want[c]);
+                let err = (g - w).abs() / w.abs().max(FLOOR);
+                assert!(err.is_finite(), "non-finite result {g} for {w}");
+                worst = worst.max(err);
+            }
+        }
+    }
+    worst
+}
+
+/// The best lanes of this CPU, Phong specular.
+#[test]
+fn best_lanes_match_scalar_phong() {
+    let e = worst_error(Level::detect(), SpecularModel::Phong, 1);
+    eprintln!("worst {e:e}");
+    assert!(e <= MAX_RELATIVE, "worst relative error {e:e}");
+}
+
+/// The best lanes of this CPU, Blinn-Phong specular.
+#[test]
+fn best_lanes_match_scalar_blinn() {
+    let e = worst_error(Level::detect(), SpecularModel::Blinn, 2);
+    assert!(e <= MAX_RELATIVE, "worst relative error {e:e}");
+}
+
+/// The portable lanes (what a CPU without AVX2 runs), Phong.
+#[test]
+fn portable_lanes_match_scalar_phong() {
+    let e = worst_error(Level::Portable, SpecularModel::Phong, 3);
+    assert!(e <= MAX_RELATIVE, "worst relative error {e:e}");
+}
+
+/// The portable lanes, Blinn-Phong.
+#[test]
+fn portable_lanes_match_scalar_blinn() {
+    let e = worst_error(Level::Portable, SpecularModel::Blinn, 4);
+    assert!(e <= MAX_RELATIVE, "worst relative error {e:e}");
+}
+
+/// A one-sided point seen from behind gets only emission and ambient terms, in both: here with
+/// a single point light whose per-light ambient is zero, exactly `ke + ka ⊙ La`.
+#[test]
+fn one_sided_back_face_gets_ambient_only() {
+    let lights = vec![
+        Light::Ambient(AmbientLight {
+            color: Vec3::splat(0.25),
+        }),
+        Light::Point(PointLight::new(Vec3::new(0.0, 0.0, -3.0))),
+    ];
+    let mut pts = Points8::default();
+    for lane in 0..8 {
+        pts.normal[2][lane] = 1.0;
+        pts.view[2][lane] = -1.0;
+        pts.ambient[0][lane] = 0.8;
+        pts.emission[1][lane] = 0.1;
+        pts.shininess[lane] = 32.0;
+    }
+    // ke + ka·La = (0.8·0.25, 0.1, 0) = (0.2, 0.1, 0).
+    let got = shade_points_at(Level::detect(), &pts, &lights, SpecularModel::Phong);
+    for ((r, g), b) in got[0].iter().zip(&got[1]).zip(&got[2]) {
+        assert!((r - 0.2).abs() < 1e-6, "{r}");
+        assert!((g - 0.1).abs() < 1e-6, "{g}");
+        assert_eq!(*b, 0.0);
+    }
+}
