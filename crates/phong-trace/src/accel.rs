@@ -205,7 +205,7 @@ impl Accel {
     }
 
     /// The occluded rays of a packet, as bits.
-    pub(crate) fn occluded_packet(&self, packet: &RayPacket) -> u64 {
+    pub(crate) fn occluded_packet(&self, packet: &RayPacket) -> crate::packet::Mask {
         #[cfg(target_arch = "x86_64")]
         if self.simd == SimdLevel::Avx2 {
             // SAFETY: as in `intersect`.
@@ -298,62 +298,5 @@ impl Accel {
     /// The number of BVH nodes.
     pub fn node_count(&self) -> usize {
         self.nodes.len()
-    }
-}
-
-impl Accel {
-    /// TEMP: tree statistics.
-    pub fn debug_tree(&self) -> String {
-        use crate::bvh::{is_leaf, leaf_range, EMPTY};
-        let _ = &self.blocks;
-        let mut leaves = 0usize;
-        let mut leaf_prims = 0usize;
-        let mut inner_children = 0usize;
-        let mut maxd = 0;
-        let mut sah = 0f64;
-        let area = |n: &Node8, i: usize| {
-            let e = [
-                n.bounds[1].0[i] - n.bounds[0].0[i],
-                n.bounds[3].0[i] - n.bounds[2].0[i],
-                n.bounds[5].0[i] - n.bounds[4].0[i],
-            ];
-            (e[0] * e[1] + e[1] * e[2] + e[2] * e[0]) as f64
-        };
-        let mut root_area = 0f64;
-        for i in 0..8 {
-            if self.nodes[0].child[i] != EMPTY {
-                root_area = root_area.max(area(&self.nodes[0], i));
-            }
-        }
-        let mut stack = vec![(0u32, 1usize)];
-        while let Some((r, d)) = stack.pop() {
-            maxd = maxd.max(d);
-            let n = &self.nodes[r as usize];
-            for i in 0..8 {
-                let c = n.child[i];
-                if c == EMPTY {
-                    continue;
-                }
-                let a = area(n, i) / root_area;
-                if is_leaf(c) {
-                    leaves += 1;
-                    leaf_prims += leaf_range(c).len();
-                    sah += a * leaf_range(c).len() as f64;
-                } else {
-                    inner_children += 1;
-                    sah += a;
-                    stack.push((c, d + 1));
-                }
-            }
-        }
-        format!(
-            "nodes {} leaves {} avg leaf {:.2} inner children {} max depth {} sah {:.1}",
-            self.nodes.len(),
-            leaves,
-            leaf_prims as f64 / leaves as f64,
-            inner_children,
-            maxd,
-            sah
-        )
     }
 }

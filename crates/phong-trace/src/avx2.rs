@@ -196,7 +196,7 @@ pub(crate) unsafe fn intersect_packet(accel: &Accel, packet: &mut RayPacket) {
 /// # Safety
 /// The CPU must support AVX2.
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn occluded_packet(accel: &Accel, packet: &RayPacket) -> u64 {
+pub(crate) unsafe fn occluded_packet(accel: &Accel, packet: &RayPacket) -> crate::packet::Mask {
     crate::packet_walk::any::<Avx8>(accel, packet)
 }
 

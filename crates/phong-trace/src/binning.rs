@@ -138,6 +138,9 @@ impl RangeBounds {
     }
 }
 
+/// Scales the bin mapping a little under the bin count (the largest centroid stays inside).
+const BIN_SCALE_SHRINK: f32 = 1.0 - 1e-6;
+
 /// Maps doubled centroids to bins: `bin = ⌊(c − origin) · scale⌋`, clamped.
 #[derive(Clone, Copy, Debug)]
 struct BinMap {
@@ -152,7 +155,7 @@ impl BinMap {
         // Just under `count`, so the largest centroid lands in the last bin, not past it.
         let scale = Vec3A::select(
             extent.cmpgt(Vec3A::ZERO),
-            Vec3A::splat(count as f32 * (1.0 - 1e-6)) / extent,
+            Vec3A::splat(count as f32 * BIN_SCALE_SHRINK) / extent,
             Vec3A::ZERO,
         );
         BinMap {
@@ -162,16 +165,24 @@ impl BinMap {
         }
     }
 
+    /// The bin of each coordinate: `⌊x⌋` of `x = (c − origin)·scale` clamped to
+    /// `[0, count − 1]` (as a float first, so the conversion needs no range checks).
     #[inline(always)]
     fn bins(&self, c: Vec3A) -> [usize; 3] {
-        let b = ((c - self.origin) * self.scale).max(Vec3A::ZERO).as_uvec3();
-        [b.x, b.y, b.z].map(|i| (i as usize).min(self.count - 1))
+        let last = Vec3A::splat((self.count - 1) as f32);
+        let x = ((c - self.origin) * self.scale).max(Vec3A::ZERO).min(last);
+        // SAFETY: every lane is finite and in [0, count − 1] (NaN is impossible: the
+        // coordinates are finite and `max` with 0 would turn a NaN into 0 anyway).
+        [x.x, x.y, x.z].map(|v| unsafe { v.to_int_unchecked::<u32>() } as usize)
     }
 
     #[inline(always)]
     fn bin(&self, c: Vec3A, axis: usize) -> usize {
-        let x = ((c[axis] - self.origin[axis]) * self.scale[axis]).max(0.0);
-        (x as usize).min(self.count - 1)
+        let x = ((c[axis] - self.origin[axis]) * self.scale[axis])
+            .max(0.0)
+            .min((self.count - 1) as f32);
+        // SAFETY: as in `bins`.
+        unsafe { x.to_int_unchecked::<u32>() as usize }
     }
 }
 
@@ -235,7 +246,7 @@ pub(crate) struct SahSplit {
 
 /// The cheapest split of `prims` (with bounds `rb`), or `None` where all centroids coincide
 /// (or fall into one bin). Ranges up to [`crate::sweep::SWEEP_MAX`] are swept exactly; larger
-/// ones are binned, with more bins for larger ranges (16 or 32).
+/// ones are binned, with more bins for larger ranges (8, 16 or 32).
 pub(crate) fn find_split(prims: &[BuildPrim], rb: &RangeBounds) -> Option<SahSplit> {
     if prims.len() <= crate::sweep::SWEEP_MAX {
         let (axis, left, cost) = crate::sweep::find(prims, rb)?;
@@ -244,15 +255,18 @@ pub(crate) fn find_split(prims: &[BuildPrim], rb: &RangeBounds) -> Option<SahSpl
             cost,
         });
     }
-    if prims.len() <= LARGE_RANGE {
-        find_binned::<{ BINS / 2 }>(prims, rb)
-    } else {
-        find_binned::<BINS>(prims, rb)
+    match prims.len() {
+        n if n <= SMALL_RANGE => find_binned::<{ BINS / 4 }>(prims, rb),
+        n if n <= LARGE_RANGE => find_binned::<{ BINS / 2 }>(prims, rb),
+        _ => find_binned::<BINS>(prims, rb),
     }
 }
 
 /// Ranges above this many primitives get [`BINS`] bins, smaller ones half as many.
 const LARGE_RANGE: usize = 1024;
+
+/// Ranges of at most this many primitives get a quarter of [`BINS`].
+const SMALL_RANGE: usize = 128;
 
 fn find_binned<const N: usize>(prims: &[BuildPrim], rb: &RangeBounds) -> Option<SahSplit> {
     let map = BinMap::new(&rb.centroids, N);

@@ -17,15 +17,22 @@ use crate::whitted::{Counters, Shader};
 use phong_model::camera::CameraRays;
 use phong_model::{Color, Vec3};
 
-/// The side of a block, in pixels.
-pub(crate) const BLOCK: u32 = 8;
+/// The width of a block, in pixels.
+pub(crate) const BLOCK_W: u32 = 8;
+/// The height of a block, in pixels.
+pub(crate) const BLOCK_H: u32 = (PACKET_SIZE as u32) / BLOCK_W;
+
+/// A group's pixels: 4 × 2.
+const GROUP_W: u32 = 4;
+/// Groups side by side in a block.
+const GROUPS_ACROSS: u32 = BLOCK_W / GROUP_W;
 
 /// Where pixel `(lx, ly)` of a block sits in the packet: groups of 4 × 2 pixels, so the eight
 /// rays of a group are close together.
 #[inline]
 pub(crate) fn lane_of(lx: u32, ly: u32) -> usize {
-    let group = (ly / 2) * 2 + lx / 4;
-    let lane = (ly % 2) * 4 + lx % 4;
+    let group = (ly / 2) * GROUPS_ACROSS + lx / GROUP_W;
+    let lane = (ly % 2) * GROUP_W + lx % GROUP_W;
     (group * LANES as u32 + lane) as usize
 }
 
@@ -33,7 +40,10 @@ pub(crate) fn lane_of(lx: u32, ly: u32) -> usize {
 #[inline]
 pub(crate) fn pixel_of(i: usize) -> (u32, u32) {
     let (group, lane) = ((i / LANES) as u32, (i % LANES) as u32);
-    ((group % 2) * 4 + lane % 4, (group / 2) * 2 + lane / 4)
+    (
+        (group % GROUPS_ACROSS) * GROUP_W + lane % GROUP_W,
+        (group / GROUPS_ACROSS) * 2 + lane / GROUP_W,
+    )
 }
 
 /// A block: its top-left pixel and its size (smaller than 8 at the image's right and bottom).
@@ -52,12 +62,12 @@ pub(crate) struct Block {
 impl Block {
     /// The block holding pixel `(x, y)` of a `width × height` image.
     pub fn containing(x: u32, y: u32, width: u32, height: u32) -> Block {
-        let (x0, y0) = (x - x % BLOCK, y - y % BLOCK);
+        let (x0, y0) = (x - x % BLOCK_W, y - y % BLOCK_H);
         Block {
             x0,
             y0,
-            w: BLOCK.min(width - x0),
-            h: BLOCK.min(height - y0),
+            w: BLOCK_W.min(width - x0),
+            h: BLOCK_H.min(height - y0),
         }
     }
 
@@ -187,8 +197,8 @@ mod tests {
     #[test]
     fn lanes_are_a_bijection() {
         let mut seen = [false; PACKET_SIZE];
-        for ly in 0..BLOCK {
-            for lx in 0..BLOCK {
+        for ly in 0..BLOCK_H {
+            for lx in 0..BLOCK_W {
                 let i = lane_of(lx, ly);
                 assert!(!seen[i]);
                 seen[i] = true;

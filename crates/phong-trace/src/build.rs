@@ -1,4 +1,5 @@
-//! The BVH8 builder: binary binned-SAH splits collapsed straight into 8-wide nodes.
+//! The BVH8 builder: binary SAH splits (binned for large ranges, exact for small ones)
+//! collapsed straight into 8-wide nodes.
 //!
 //! A node starts with its whole range as one candidate; the candidate with the largest surface
 //! area is split (by SAH) until there are eight or none can be split, as Embree's wide builders
@@ -8,6 +9,7 @@
 
 use crate::binning::{
     find_split, partition_median, partition_sah, Aabb, BuildPrim, RangeBounds, SahSplit,
+    TRAVERSAL_COST,
 };
 use crate::bvh::{leaf_ref, relocate, Node8, EMPTY, MAX_DEPTH, MAX_LEAF, WIDTH};
 use rayon::prelude::*;
@@ -44,7 +46,9 @@ impl Candidate {
     /// Bins the range and decides its plan.
     fn new(prims: &[BuildPrim], start: usize, rb: RangeBounds, depth: usize) -> Candidate {
         let n = prims.len();
-        let plan = if n <= 1 {
+        // A split costs more than TRAVERSAL_COST, so a range of no more primitives than that is
+        // a leaf whatever its geometry: no need to look for a split.
+        let plan = if n <= 1 || (n <= MAX_LEAF && n as f32 <= TRAVERSAL_COST) {
             Plan::Leaf
         } else if depth >= MEDIAN_DEPTH {
             if n <= MAX_LEAF {

@@ -1,7 +1,8 @@
 //! The flattened 8-wide BVH: [`Node8`] holds the boxes of its eight children in
 //! structure-of-arrays form (one 256-bit load per slab), nodes are in depth-first order with
-//! the root at index 0, and a child reference is either a node index or a leaf range of
-//! [`crate::primitives::LeafPrim`]s.
+//! the root at index 0, and a child reference is a node index, a triangle block
+//! ([`crate::leaf::TriBlock`]) or a range of [`crate::primitives::LeafPrim`]s (leaves with
+//! spheres). Also the traversal stack.
 
 use crate::lanes::F8;
 use std::mem::MaybeUninit;

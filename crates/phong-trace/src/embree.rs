@@ -4,7 +4,7 @@
 //! ending `1e-4` short of a point or spot light and unbounded for a directional one. The two
 //! checksums (hit fraction, unoccluded lights per hit pixel) show that the same work was done.
 
-use crate::block::{pixel_of, Block, BLOCK};
+use crate::block::{pixel_of, Block, BLOCK_H, BLOCK_W};
 use crate::packet::{RayPacket, PACKET_SIZE};
 use crate::ray::Ray;
 use crate::tracer::Tracer;
@@ -71,18 +71,18 @@ impl Tracer {
                 other => other.position().map(Target::At),
             })
             .collect();
-        let blocks_x = w.div_ceil(BLOCK);
-        let band = (w * BLOCK) as usize;
+        let blocks_x = w.div_ceil(BLOCK_W);
+        let band = w as usize * BLOCK_H as usize;
         let miss = PixelHit {
             t: f32::INFINITY,
             n: Vec3::ZERO,
         };
-        let mut hits = vec![miss; (w * h) as usize];
+        let mut hits = vec![miss; w as usize * h as usize];
         let ray_of =
             |x: u32, y: u32| Ray::new(cam.eye, cam.direction(x as f32 + 0.5, y as f32 + 0.5));
         let each_block = |by: usize, f: &mut dyn FnMut(&Block)| {
             for bx in 0..blocks_x {
-                f(&Block::containing(bx * BLOCK, by as u32 * BLOCK, w, h));
+                f(&Block::containing(bx * BLOCK_W, by as u32 * BLOCK_H, w, h));
             }
         };
 
@@ -105,7 +105,8 @@ impl Tracer {
                         let ray = ray_of(b.x0 + lx, b.y0 + ly);
                         let ng = accel.surface(&ray, &hit).geometric_normal;
                         let n = if ng.dot(ray.dir) > 0.0 { -ng } else { ng };
-                        rows[(ly * w + b.x0 + lx) as usize] = PixelHit { t: hit.t, n };
+                        rows[ly as usize * w as usize + (b.x0 + lx) as usize] =
+                            PixelHit { t: hit.t, n };
                         count += 1;
                     }
                 });
@@ -126,7 +127,7 @@ impl Tracer {
                         let mut rays = 0;
                         for i in (0..PACKET_SIZE).filter(|&i| b.has(i)) {
                             let (lx, ly) = pixel_of(i);
-                            let hit = rows[(ly * w + b.x0 + lx) as usize];
+                            let hit = rows[ly as usize * w as usize + (b.x0 + lx) as usize];
                             if hit.t.is_finite() {
                                 let p = ray_of(b.x0 + lx, b.y0 + ly).at(hit.t);
                                 packet.set(i, &shadow(p, hit.n, *target));
@@ -173,5 +174,39 @@ fn shadow(p: Vec3, n: Vec3, target: Target) -> Ray {
             let l = -dir;
             Ray::new(o, l / l.length())
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 2 M primary and 8 M shadow rays in 100 + 400 ms are 10 M rays in 0.5 s: 20 Mrays/s.
+    #[test]
+    fn rays_per_second() {
+        let r = RayCastReport {
+            primary_rays: 2_000_000,
+            shadow_rays: 8_000_000,
+            primary_ms: 100.0,
+            shadow_ms: 400.0,
+            ..RayCastReport::default()
+        };
+        assert!((r.mrays_per_second() - 20.0).abs() < 1e-9);
+    }
+
+    /// A shadow ray towards a point light 5 units above starts 1e-4 along the normal and
+    /// stops 1e-4 short of the light; towards a directional light it never stops.
+    #[test]
+    fn shadow_rays_follow_embree() {
+        let r = shadow(Vec3::ZERO, Vec3::Y, Target::At(Vec3::new(0.0, 5.0, 0.0)));
+        assert_eq!(r.origin, Vec3::new(0.0, 1e-4, 0.0));
+        assert_eq!(r.dir, Vec3::Y);
+        assert!((r.tmax - (5.0 - 2e-4)).abs() < 1e-6, "{}", r.tmax);
+        let r = shadow(
+            Vec3::ZERO,
+            Vec3::Y,
+            Target::Along(Vec3::new(0.0, -2.0, 0.0)),
+        );
+        assert_eq!((r.dir, r.tmax), (Vec3::Y, f32::INFINITY));
     }
 }

@@ -11,6 +11,43 @@
 //!   the pixel and sample index, and hits are the least `(t, id)`, so the bytes do not depend
 //!   on the thread count.
 //!
+//! # Semantics
+//!
+//! - Primary rays: `camera.rays(w, h).direction(x + 0.5, y + 0.5)` for one sample; for
+//!   `n > 1` one jittered sample per cell of an `a × b` grid ([`sampling`]), averaged.
+//! - Closest hit with `t > tmin`; triangles by Möller–Trumbore (edges precomputed), spheres by
+//!   the stable quadratic, planes analytically. Mesh normals are interpolated where the mesh
+//!   has them ([`surface`]).
+//! - Local shading is `phong_model::shade`, whose visibility callback answers from shadow rays
+//!   (packets cast ahead for the lights it will ask about, else a single ray): origin
+//!   `p + eps·n_f` with `eps = 1e-4·max(1, max|p|)` and `n_f` the geometric normal on the
+//!   light's side, towards `sample.l`, ending `eps` short of `sample.distance`; any hit blocks.
+//! - Whitted recursion to `max_depth` surfaces: `I + kr ⊙ trace(reflect) + kt ⊙ trace(refract)`,
+//!   total internal reflection adding `kt` to the reflection; directions from the shading
+//!   normal, origins offset along the geometric one to the side the ray goes.
+//!
+//! # Layers, bottom up
+//!
+//! | module | what |
+//! |---|---|
+//! | `lanes`, `avx2` | one arithmetic for 1 or 8 lanes (`f32`, portable, AVX2), so scalar and SIMD results agree bit for bit |
+//! | `primitives`, `leaf` | triangle, sphere and plane tests; 8-triangle SoA leaf blocks |
+//! | `binning`, `sweep`, `build`, `bvh` | binned and exact SAH, the parallel BVH8 builder, the node layout |
+//! | `traverse`, `packet`, `packet_nodes`, `packet_walk` | single-ray and 64-ray packet traversal (interval culling for the packet) |
+//! | [`accel`] | the queries, with run-time SIMD dispatch |
+//! | `whitted`, `shadow`, `block` | shading, recursion, the shadow packets of a block, the blocks |
+//! | [`tracer`], [`embree`] | the `Renderer`, and Embree's benchmark ray set |
+//!
+//! Benchmarks: `cargo run --release -p phong-trace --example bench -- SCENE.json` on the scenes
+//! of `bench/` (see the example's documentation).
+//!
+//! # Limits
+//!
+//! [`Tracer::new`] refuses, as `RenderError::Unsupported`, more than 2²⁷ − 1 spheres and
+//! triangles (the BVH's leaf references) and `max_depth` above
+//! [`validate::MAX_TRACE_DEPTH`]; resolution, samples and memory are the caller's
+//! `phong_model::Limits` to check.
+//!
 //! ```
 //! use phong_model::{Light, Material, Object, Renderer, Scene, Sphere, Vec3, NoProgress};
 //! use phong_model::{AmbientLight, DirectionalLight};
@@ -52,6 +89,7 @@ mod primitives;
 pub mod ray;
 pub mod sampling;
 mod shadow;
+pub mod stats;
 pub mod surface;
 mod sweep;
 pub mod tracer;
@@ -62,5 +100,6 @@ mod whitted;
 pub use accel::{Accel, SimdLevel};
 pub use embree::RayCastReport;
 pub use ray::{offset_epsilon, Hit, Ray};
+pub use stats::TreeStats;
 pub use surface::SurfaceHit;
 pub use tracer::Tracer;

@@ -12,6 +12,17 @@ pub(crate) const GROUPS: usize = 8;
 /// Rays per packet.
 pub(crate) const PACKET_SIZE: usize = LANES * GROUPS;
 
+/// The bits of one group in a [`Mask`].
+const LANE_BITS: Mask = (1 << LANES) - 1;
+
+/// One bit per ray of a packet.
+pub(crate) type Mask = u64;
+
+const _: () = assert!(
+    Mask::BITS as usize == PACKET_SIZE,
+    "one mask bit per packet ray"
+);
+
 /// Eight rays in structure-of-arrays form, with their closest-hit results.
 #[derive(Clone, Copy, Debug, Default)]
 #[repr(C, align(32))]
@@ -42,7 +53,7 @@ pub(crate) struct RayPacket {
     /// The groups.
     pub groups: [RayGroup; GROUPS],
     /// Bit `i` set where ray `i` is present.
-    pub active: u64,
+    pub active: Mask,
 }
 
 impl RayPacket {
@@ -86,7 +97,7 @@ impl RayPacket {
         }
         tmin.store(&mut grp.tmin);
         tmax.store(&mut grp.tmax);
-        self.active |= u64::from(bits) << (LANES * g);
+        self.active |= Mask::from(bits) << (LANES * g);
     }
 
     /// Ray `i` as it was set.
@@ -138,17 +149,33 @@ impl RayPacket {
 
 /// The rays of group `g` that are in `mask`, as 8 bits.
 #[inline(always)]
-pub(crate) fn group_bits(mask: u64, g: usize) -> u32 {
-    ((mask >> (LANES * g)) & 0xFF) as u32
+pub(crate) fn group_bits(mask: Mask, g: usize) -> u32 {
+    ((mask >> (LANES * g)) & LANE_BITS) as u32
+}
+
+/// Bit `g` set where group `g` has a ray in `mask`: each byte's bits folded into its lowest
+/// bit, then the eight lowest bits gathered by one multiplication.
+#[inline(always)]
+pub(crate) fn group_mask(mask: Mask) -> u32 {
+    /// The lowest bit of every byte.
+    const BYTE_LOW_BITS: u64 = 0x0101_0101_0101_0101;
+    /// Moves the lowest bit of byte `k` to bit `56 + k`.
+    const GATHER: u64 = 0x0102_0408_1020_4080;
+    let word = |w: u64| {
+        let mut x = w | (w >> 4);
+        x |= x >> 2;
+        x |= x >> 1;
+        ((x & BYTE_LOW_BITS).wrapping_mul(GATHER) >> 56) as u32
+    };
+    // The cast is a no-op while `Mask` is `u64`, and takes each half of a wider mask.
+    #[allow(clippy::unnecessary_cast)]
+    (0..Mask::BITS / 64).fold(0, |acc, k| acc | word((mask >> (64 * k)) as u64) << (8 * k))
 }
 
 /// The groups with rays in `mask`, with their 8 bits, in order.
 #[inline(always)]
-pub(crate) fn groups(mask: u64) -> impl Iterator<Item = (usize, u32)> {
-    let mut gm = 0u32;
-    for g in 0..GROUPS {
-        gm |= u32::from(group_bits(mask, g) != 0) << g;
-    }
+pub(crate) fn groups(mask: Mask) -> impl Iterator<Item = (usize, u32)> {
+    let mut gm = group_mask(mask);
     std::iter::from_fn(move || {
         (gm != 0).then(|| {
             let g = gm.trailing_zeros() as usize;
@@ -284,6 +311,18 @@ mod tests {
                     .collect()
             })
             .collect()
+    }
+
+    /// `group_mask` has a bit for each group with a ray, and none for empty groups.
+    #[test]
+    fn group_mask_marks_groups_with_rays() {
+        assert_eq!(group_mask(0), 0);
+        assert_eq!(group_mask(1), 1);
+        assert_eq!(group_mask(0x80 << 56), 0x80);
+        assert_eq!(group_mask(0x0100_0000_0000_4001), 0b1000_0011);
+        for g in 0..GROUPS {
+            assert_eq!(group_mask(0xFF << (8 * g)), 1 << g);
+        }
     }
 
     /// Every lane of a packet gets bit for bit the hit the single-ray traversal finds, and the

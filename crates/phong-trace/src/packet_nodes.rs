@@ -2,8 +2,8 @@
 //! enter, first culled for the whole packet by interval arithmetic, then per group of eight.
 
 use crate::bvh::{Node8, EMPTY, WIDTH};
-use crate::lanes::{Lanes8, F8};
-use crate::packet::{groups, RayGroup, RayPacket, LANES};
+use crate::lanes::{Lanes8, Real, F8};
+use crate::packet::{groups, Mask, RayGroup, RayPacket, LANES};
 use crate::traverse::FAR_PAD;
 
 /// Interval bounds over a packet's rays: origins, reciprocal directions and `tmin`. A child
@@ -27,16 +27,17 @@ fn lane_min_max<V: Lanes8>(lo: V, hi: V) -> (f32, f32) {
     let (mut a, mut b) = (F8::default(), F8::default());
     lo.store(&mut a);
     hi.store(&mut b);
+    // `Real::min`/`max` (one instruction each): the lanes are never NaN here.
     (
-        a.0.iter().fold(f32::INFINITY, |m, &x| m.min(x)),
-        b.0.iter().fold(f32::NEG_INFINITY, |m, &x| m.max(x)),
+        a.0.iter().fold(f32::INFINITY, |m, &x| Real::min(m, x)),
+        b.0.iter().fold(f32::NEG_INFINITY, |m, &x| Real::max(m, x)),
     )
 }
 
 impl Hull {
     /// The hull of the rays of `pk` in `mask`.
     #[inline(always)]
-    pub(crate) fn of<V: Lanes8>(pk: &RayPacket, mask: u64) -> Hull {
+    pub(crate) fn of<V: Lanes8>(pk: &RayPacket, mask: Mask) -> Hull {
         let inf = V::splat(f32::INFINITY);
         let neg = V::splat(f32::NEG_INFINITY);
         let mut lo = [inf; 7];
@@ -104,10 +105,10 @@ impl Hull {
 pub(crate) fn enter_children<V: Lanes8, const ORDER: bool>(
     pk: &RayPacket,
     node: &Node8,
-    mask: u64,
+    mask: Mask,
     culled: u32,
     far: impl Fn(&RayGroup) -> V,
-    out: &mut [(f32, u32, u64); WIDTH],
+    out: &mut [(f32, u32, Mask); WIDTH],
 ) -> usize {
     let mut n = 0;
     for c in 0..WIDTH {
@@ -119,8 +120,9 @@ pub(crate) fn enter_children<V: Lanes8, const ORDER: bool>(
         }
         let b = |s: usize| V::splat(node.bounds[s].0[c]);
         let bounds = [b(0), b(1), b(2), b(3), b(4), b(5)];
-        let mut cm = 0u64;
-        let mut key = f32::INFINITY;
+        let mut cm: Mask = 0;
+        let inf = V::splat(f32::INFINITY);
+        let mut keys = inf;
         for (g, gb) in groups(mask) {
             let grp = &pk.groups[g];
             let mut tn = V::splat(f32::NEG_INFINITY);
@@ -134,17 +136,19 @@ pub(crate) fn enter_children<V: Lanes8, const ORDER: bool>(
                 tf = t0.max(t1).min(tf);
             }
             tn = tn.max(V::load(&grp.tmin));
-            let hit = V::bits(tn.le(tf * V::splat(FAR_PAD))) & gb;
-            if hit != 0 {
-                if ORDER && cm == 0 {
-                    let mut tmp = F8::default();
-                    tn.store(&mut tmp);
-                    key = tmp.0[hit.trailing_zeros() as usize];
-                }
-                cm |= u64::from(hit) << (LANES * g);
+            let enters = tn.le(tf * V::splat(FAR_PAD)) & V::mask_from_bits(gb);
+            if ORDER {
+                // The nearest entry of any ray: no branch on which group hit first.
+                keys = V::select(enters, tn, inf).min(keys);
             }
+            cm |= Mask::from(V::bits(enters)) << (LANES * g);
         }
         if cm != 0 {
+            let key = if ORDER {
+                lane_min_max(keys, keys).0
+            } else {
+                0.0
+            };
             out[n] = (key, node.child[c], cm);
             n += 1;
         }
@@ -154,7 +158,7 @@ pub(crate) fn enter_children<V: Lanes8, const ORDER: bool>(
 
 /// The largest current best `t` of the rays in `mask` (an upper bound: whole groups count).
 #[inline(always)]
-pub(crate) fn max_best_t<V: Lanes8>(pk: &RayPacket, mask: u64) -> f32 {
+pub(crate) fn max_best_t<V: Lanes8>(pk: &RayPacket, mask: Mask) -> f32 {
     let mut m = V::splat(f32::NEG_INFINITY);
     for (g, _) in groups(mask) {
         m = V::load(&pk.groups[g].t).max(m);

@@ -13,7 +13,7 @@ use crate::accel::Accel;
 use crate::bvh::{block_of, is_block, is_leaf, leaf_range, Stack, WIDTH};
 use crate::lanes::{Lanes8, F8, U8, V3};
 use crate::leaf::SplatRay;
-use crate::packet::{bits_of, groups, lanes, Lanes, RayGroup, RayPacket, LANES};
+use crate::packet::{bits_of, groups, lanes, Lanes, Mask, RayGroup, RayPacket, LANES};
 use crate::packet_nodes::{enter_children, max_best_t, Hull};
 use crate::primitives::{plane, sphere, triangle, LeafPrim};
 use crate::ray::{Ray, NO_HIT};
@@ -68,7 +68,7 @@ pub(crate) fn closest<V: Lanes8>(accel: &Accel, pk: &mut RayPacket) {
         return;
     }
     let hull = Hull::of::<V>(pk, active);
-    let mut stack = Stack::<(u32, u64)>::new();
+    let mut stack = Stack::<(u32, Mask)>::new();
     stack.push((0, active));
     while let Some((r, mask)) = stack.pop() {
         if is_leaf(r) && is_block(r) {
@@ -109,7 +109,7 @@ pub(crate) fn closest<V: Lanes8>(accel: &Accel, pk: &mut RayPacket) {
         }
         let node = &accel.nodes[r as usize];
         let culled = hull.culled::<V>(node, max_best_t::<V>(pk, mask));
-        let mut kids = [(0f32, 0u32, 0u64); WIDTH];
+        let mut kids = [(0f32, 0u32, 0 as Mask); WIDTH];
         let n = enter_children::<V, true>(pk, node, mask, culled, |g| V::load(&g.t), &mut kids);
         // Nearest child popped first: sort by entry distance, farthest pushed first.
         let kids = &mut kids[..n];
@@ -139,16 +139,16 @@ fn update<V: Lanes8>(grp: &mut RayGroup, l: &Lanes<V>, m: V::Mask, t: V, u: V, v
 
 /// Marks in `done` the lanes of group `g` in `m` whose `t` is inside their interval.
 #[inline(always)]
-fn occlude<V: Lanes8>(g: usize, m: V::Mask, t: V, l: &Lanes<V>, done: &mut u64) {
+fn occlude<V: Lanes8>(g: usize, m: V::Mask, t: V, l: &Lanes<V>, done: &mut Mask) {
     let take = m & t.gt(l.tmin) & t.lt(l.tmax);
-    *done |= u64::from(V::bits(take)) << (LANES * g);
+    *done |= Mask::from(V::bits(take)) << (LANES * g);
 }
 
 /// The rays of `pk` that hit something strictly inside their interval, as bits.
 #[inline(always)]
-pub(crate) fn any<V: Lanes8>(accel: &Accel, pk: &RayPacket) -> u64 {
+pub(crate) fn any<V: Lanes8>(accel: &Accel, pk: &RayPacket) -> Mask {
     let active = pk.active;
-    let mut done = 0u64;
+    let mut done: Mask = 0;
     for pl in &accel.planes {
         let (point, normal) = (V3::splat(pl.point), V3::splat(pl.normal));
         for (g, gb) in groups(active & !done) {
@@ -161,7 +161,7 @@ pub(crate) fn any<V: Lanes8>(accel: &Accel, pk: &RayPacket) -> u64 {
         return done;
     }
     let hull = Hull::of::<V>(pk, active & !done);
-    let mut stack = Stack::<(u32, u64)>::new();
+    let mut stack = Stack::<(u32, Mask)>::new();
     stack.push((0, active & !done));
     while let Some((r, entry)) = stack.pop() {
         let mask = entry & !done;
@@ -208,7 +208,7 @@ pub(crate) fn any<V: Lanes8>(accel: &Accel, pk: &RayPacket) -> u64 {
         }
         let node = &accel.nodes[r as usize];
         let culled = hull.culled::<V>(node, hull.tmax_hi);
-        let mut kids = [(0f32, 0u32, 0u64); WIDTH];
+        let mut kids = [(0f32, 0u32, 0 as Mask); WIDTH];
         let n = enter_children::<V, false>(pk, node, mask, culled, |g| V::load(&g.tmax), &mut kids);
         for &(_, c, m) in kids[..n].iter() {
             stack.push((c, m));

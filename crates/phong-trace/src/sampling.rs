@@ -8,6 +8,17 @@
 /// The seed mixed into every sample hash (any fixed value; changing it changes the noise).
 const SEED: u64 = 0x5048_4f4e_4731_0001;
 
+/// SplitMix64's increment (the golden ratio in 64 bits): steps the state per sample.
+const GOLDEN_GAMMA: u64 = 0x9E37_79B9_7F4A_7C15;
+/// SplitMix64's first finaliser multiplier.
+const MIX1: u64 = 0xBF58_476D_1CE4_E5B9;
+/// SplitMix64's second finaliser multiplier.
+const MIX2: u64 = 0x94D0_49BB_1331_11EB;
+/// 24 bits: the precision of an `f32` in [0, 1).
+const BITS_24: u64 = 0xFF_FFFF;
+/// The largest `f32` below 1 (samples stay inside their pixel).
+const BELOW_ONE: f32 = 1.0 - f32::EPSILON / 2.0;
+
 /// The pixel centre offset of the single-sample case.
 const CENTRE: f32 = 0.5;
 
@@ -37,7 +48,9 @@ impl Strata {
         while (a + 1) * (a + 1) <= n {
             a += 1;
         }
-        while !n.is_multiple_of(a) {
+        // `is_multiple_of` is newer than the workspace's rust-version (1.85).
+        #[allow(clippy::manual_is_multiple_of)]
+        while n % a != 0 {
             a -= 1;
         }
         Strata {
@@ -54,12 +67,13 @@ impl Strata {
             return (CENTRE, CENTRE);
         }
         let h = hash(x, y, sample);
+        // Two independent 24-bit fractions from the top and the low bits of the hash.
         let jx = (h >> 40) as u32 as f32 * UNIT_24;
-        let jy = ((h >> 8) & 0xFF_FFFF) as u32 as f32 * UNIT_24;
+        let jy = ((h >> 8) & BITS_24) as u32 as f32 * UNIT_24;
         let (col, row) = (sample % self.columns, sample / self.columns);
         // Clamp below 1: (col + jx) / a rounds up to 1.0 in rare cases.
-        let ox = ((col as f32 + jx) / self.columns as f32).min(1.0 - f32::EPSILON / 2.0);
-        let oy = ((row as f32 + jy) / self.rows as f32).min(1.0 - f32::EPSILON / 2.0);
+        let ox = ((col as f32 + jx) / self.columns as f32).min(BELOW_ONE);
+        let oy = ((row as f32 + jy) / self.rows as f32).min(BELOW_ONE);
         (ox, oy)
     }
 }
@@ -69,10 +83,10 @@ impl Strata {
 fn hash(x: u32, y: u32, sample: u32) -> u64 {
     let key = (u64::from(x) << 32 | u64::from(y)) ^ SEED;
     let mut z = key
-        .wrapping_add(u64::from(sample).wrapping_mul(0x9E37_79B9_7F4A_7C15))
-        .wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        .wrapping_add(u64::from(sample).wrapping_mul(GOLDEN_GAMMA))
+        .wrapping_add(GOLDEN_GAMMA);
+    z = (z ^ (z >> 30)).wrapping_mul(MIX1);
+    z = (z ^ (z >> 27)).wrapping_mul(MIX2);
     z ^ (z >> 31)
 }
 

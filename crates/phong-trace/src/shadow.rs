@@ -9,7 +9,7 @@
 
 use crate::accel::Accel;
 use crate::lanes::{Lanes8, F8, V3};
-use crate::packet::{RayPacket, GROUPS, LANES};
+use crate::packet::{Mask, RayPacket, GROUPS, LANES};
 use crate::ray::offset_epsilon;
 use crate::surface::SurfaceHit;
 use phong_model::{Light, SurfacePoint};
@@ -27,7 +27,7 @@ pub(crate) struct HitLanes {
     ng: [[F8; 3]; GROUPS],
     eps: [F8; GROUPS],
     /// Rays that hit a front face (bit per packet ray): only those get shadow rays.
-    pub lit: u64,
+    pub lit: Mask,
 }
 
 impl HitLanes {
@@ -82,9 +82,9 @@ fn target(light: &Light) -> Option<Target> {
 /// of them that see the light.
 pub(crate) struct Visibility {
     /// Shadow rays cast.
-    pub asked: [u64; PACKET_LIGHTS],
+    pub asked: [Mask; PACKET_LIGHTS],
     /// Of those, the unoccluded ones.
-    pub visible: [u64; PACKET_LIGHTS],
+    pub visible: [Mask; PACKET_LIGHTS],
     /// How many rays were cast.
     pub rays: u64,
 }
@@ -121,11 +121,11 @@ pub(crate) fn block_visibility<V: Lanes8>(
 /// Fills `packet` with the shadow rays towards `target` of the hits that need one; returns
 /// which (bit per packet ray).
 #[inline(always)]
-fn light_packet<V: Lanes8>(target: &Target, hits: &HitLanes, packet: &mut RayPacket) -> u64 {
+fn light_packet<V: Lanes8>(target: &Target, hits: &HitLanes, packet: &mut RayPacket) -> Mask {
     let zero = V::splat(0.0);
     packet.active = 0;
     for g in 0..GROUPS {
-        let gb = ((hits.lit >> (LANES * g)) & 0xFF) as u32;
+        let gb = crate::packet::group_bits(hits.lit, g);
         if gb == 0 {
             continue;
         }
@@ -184,6 +184,7 @@ fn light_packet<V: Lanes8>(target: &Target, hits: &HitLanes, packet: &mut RayPac
 mod tests {
     use super::*;
     use crate::lanes::Soft8;
+    use crate::packet::PACKET_SIZE;
     use crate::whitted::shadow_ray;
     use glam::Vec3;
     use phong_model::{Attenuation, DirectionalLight, PointLight, SpotCone, SpotLight};
@@ -221,7 +222,7 @@ mod tests {
         ];
         let mut hits = HitLanes::default();
         let mut surfaces = Vec::new();
-        for i in 0..64 {
+        for i in 0..PACKET_SIZE {
             let (x, z) = ((i % 8) as f32 * 0.7 - 2.5, (i / 8) as f32 * 0.6 - 2.0);
             let n = Vec3::new((x * 1.3).sin(), 1.0, (z * 0.7).cos() - 0.5).normalize();
             let s = SurfaceHit {
@@ -255,6 +256,9 @@ mod tests {
             asked_total += asked.count_ones();
         }
         // Some but not all rays are asked for (back faces, the cone, the range).
-        assert!(asked_total > 20 && asked_total < 3 * 64, "{asked_total}");
+        assert!(
+            asked_total > 20 && asked_total < 3 * PACKET_SIZE as u32,
+            "{asked_total}"
+        );
     }
 }

@@ -81,3 +81,80 @@ impl Accel {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use phong_model::{Material, Mesh, Object, Scene, Sphere};
+    use std::sync::Arc;
+
+    fn accel(objects: Vec<Object>) -> Accel {
+        let scene = Scene {
+            materials: vec![Material::default(), Material::default()],
+            objects,
+            ..Scene::default()
+        };
+        Accel::new(&scene).expect("a valid scene")
+    }
+
+    /// The unit right triangle in z = 0 (counter-clockwise seen from +z), material 1.
+    fn triangle(normals: Vec<Vec3>, uvs: Vec<Vec2>) -> Object {
+        Object::Mesh(Arc::new(Mesh {
+            positions: vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+            normals,
+            uvs,
+            triangles: vec![[0, 1, 2]],
+            triangle_materials: vec![1],
+            two_sided: false,
+            ..Mesh::default()
+        }))
+    }
+
+    fn hit(a: &Accel, ray: &Ray) -> SurfaceHit {
+        a.surface(ray, &a.intersect(ray).expect("a hit"))
+    }
+
+    /// A sphere seen head-on from (0, 0, 5): hit at (0, 0, 1), outward normal +z.
+    #[test]
+    fn sphere_normal_points_outward() {
+        let a = accel(vec![Object::Sphere(Sphere {
+            center: Vec3::ZERO,
+            radius: 1.0,
+            material: 0,
+            two_sided: true,
+        })]);
+        let s = hit(&a, &Ray::new(Vec3::new(0.0, 0.0, 5.0), Vec3::NEG_Z));
+        assert_eq!(s.position, Vec3::Z);
+        assert_eq!((s.shading_normal, s.geometric_normal), (Vec3::Z, Vec3::Z));
+        assert!(s.two_sided && s.uv.is_none());
+    }
+
+    /// Without vertex normals both normals are the face normal (e1 × e2 = +z), and the mesh's
+    /// material and one-sidedness come through.
+    #[test]
+    fn flat_triangle_uses_the_face_normal() {
+        let a = accel(vec![triangle(vec![], vec![])]);
+        let s = hit(&a, &Ray::new(Vec3::new(0.25, 0.25, 2.0), Vec3::NEG_Z));
+        assert_eq!((s.shading_normal, s.geometric_normal), (Vec3::Z, Vec3::Z));
+        assert_eq!((s.material, s.two_sided), (1, false));
+    }
+
+    /// At barycentrics (u, v) = (0.25, 0.5) the normal is normalize(0.25·n0 + 0.25·n1 +
+    /// 0.5·n2) and the texture coordinate 0.25·uv0 + 0.25·uv1 + 0.5·uv2.
+    #[test]
+    fn vertex_normals_and_uvs_are_interpolated() {
+        let (n0, n1, n2) = (Vec3::Z, Vec3::new(1.0, 0.0, 1.0).normalize(), Vec3::Y);
+        let (t0, t1, t2) = (Vec2::ZERO, Vec2::new(1.0, 0.0), Vec2::new(0.0, 1.0));
+        let a = accel(vec![triangle(vec![n0, n1, n2], vec![t0, t1, t2])]);
+        let s = hit(&a, &Ray::new(Vec3::new(0.25, 0.5, 2.0), Vec3::NEG_Z));
+        let want = (n0 * 0.25 + n1 * 0.25 + n2 * 0.5).normalize();
+        assert!(
+            (s.shading_normal - want).length() < 1e-6,
+            "{}",
+            s.shading_normal
+        );
+        assert_eq!(s.geometric_normal, Vec3::Z);
+        let uv = s.uv.expect("the mesh has texture coordinates");
+        assert!((uv - Vec2::new(0.25, 0.5)).length() < 1e-6, "{uv}");
+    }
+}

@@ -20,6 +20,10 @@ pub(crate) fn find(prims: &[BuildPrim], rb: &RangeBounds) -> Option<(usize, usiz
     let parent_area = rb.bounds.half_area().max(f32::MIN_POSITIVE);
     let extent = rb.centroids.hi - rb.centroids.lo;
     let mut best: Option<(usize, usize, f32)> = None;
+    let mut centroids = [glam::Vec3A::ZERO; SWEEP_MAX];
+    for (c, p) in centroids.iter_mut().zip(prims) {
+        *c = p.centroid2();
+    }
     for axis in 0..3 {
         if extent[axis] <= 0.0 {
             continue;
@@ -27,9 +31,9 @@ pub(crate) fn find(prims: &[BuildPrim], rb: &RangeBounds) -> Option<(usize, usiz
         // Insertion sort of indices by centroid: stable, so ties stay in slice order.
         let mut order = [0u8; SWEEP_MAX];
         for i in 0..n {
-            let key = prims[i].centroid2()[axis];
+            let key = centroids[i][axis];
             let mut k = i;
-            while k > 0 && prims[order[k - 1] as usize].centroid2()[axis] > key {
+            while k > 0 && centroids[order[k - 1] as usize][axis] > key {
                 order[k] = order[k - 1];
                 k -= 1;
             }
@@ -83,6 +87,45 @@ mod tests {
         assert_eq!((axis, left), (0, 3));
         // Both sides are far smaller than the parent, so the split beats a leaf of 5.
         assert!(cost < 5.0, "{cost}");
+    }
+
+    /// The prefix and suffix sweeps give the cost of every split: against unions computed from
+    /// scratch for each of them (12 scattered boxes), the best cost and split agree.
+    #[test]
+    fn sweep_equals_every_split_from_scratch() {
+        let mut seed = 12345u32;
+        let mut next = || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 8) as f32 / (1 << 24) as f32 * 10.0
+        };
+        let prims: Vec<BuildPrim> = (0..12)
+            .map(|i| {
+                let lo = [next(), next(), next()];
+                BuildPrim::new(i, lo, [lo[0] + 1.0, lo[1] + 0.5, lo[2] + 2.0])
+            })
+            .collect();
+        let rb = RangeBounds::of(&prims);
+        let mut best = (f32::INFINITY, 0, 0);
+        for axis in 0..3 {
+            let mut sorted = prims.clone();
+            sorted.sort_by(|a, b| a.centroid2()[axis].total_cmp(&b.centroid2()[axis]));
+            for k in 1..sorted.len() {
+                let (l, r) = (RangeBounds::of(&sorted[..k]), RangeBounds::of(&sorted[k..]));
+                let cost = TRAVERSAL_COST
+                    + (l.bounds.half_area() * k as f32 + r.bounds.half_area() * (12 - k) as f32)
+                        / rb.bounds.half_area();
+                if cost < best.0 {
+                    best = (cost, axis, k);
+                }
+            }
+        }
+        let (axis, left, cost) = find(&prims, &rb).expect("a split");
+        assert_eq!((axis, left), (best.1, best.2));
+        assert!(
+            (cost - best.0).abs() < 1e-5 * best.0,
+            "{cost} vs {}",
+            best.0
+        );
     }
 
     /// Coincident centroids cannot be split.

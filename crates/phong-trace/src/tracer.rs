@@ -1,8 +1,8 @@
 //! [`Tracer`], the ray-tracing back end: builds the BVH once, then renders frames in 16 × 16
 //! tiles spread over the rayon pool, each tile as four 8 × 8 packet blocks.
 
-use crate::accel::Accel;
-use crate::block::{lane_of, render_block, Block, BLOCK};
+use crate::accel::{Accel, SimdLevel};
+use crate::block::{lane_of, render_block, Block, BLOCK_H, BLOCK_W};
 use crate::sampling::Strata;
 use crate::validate;
 use crate::whitted::{Counters, Shader};
@@ -10,8 +10,16 @@ use phong_model::{Color, Image, Progress, RenderError, RenderStats, Renderer, Sc
 use rayon::prelude::*;
 use std::sync::Arc;
 
-/// The side of a tile (the unit of work and of progress), in pixels; a multiple of [`BLOCK`].
+/// The side of a tile (the unit of work and of progress), in pixels; a multiple of the 8-pixel
+/// packet blocks.
 pub const TILE: u32 = 16;
+
+// `is_multiple_of` is newer than the workspace's rust-version (1.85).
+#[allow(clippy::manual_is_multiple_of)]
+const _: () = assert!(
+    TILE % BLOCK_W == 0 && TILE % BLOCK_H == 0,
+    "tiles are whole blocks"
+);
 
 /// Whitted ray tracer for a [`Scene`]: closest hits through a BVH8 of its spheres and
 /// triangles (planes beside it), hard shadows, mirrors and glass.
@@ -32,25 +40,25 @@ impl Tracer {
     /// a non-finite vertex, a zero-sized image, no valid camera); [`RenderError::Unsupported`]
     /// for more primitives or a deeper `max_depth` than the tracer handles.
     pub fn new(scene: Arc<Scene>) -> Result<Tracer, RenderError> {
-        validate::settings(&scene)?;
-        let accel = Accel::new(&scene)?;
-        Ok(Tracer::with_accel(scene, accel))
+        Tracer::with_simd(scene, SimdLevel::detect())
     }
 
-    /// A tracer over an acceleration structure already built for `scene` (for instance with
-    /// [`Accel::with_simd`]). The scene's settings must be valid, as [`Tracer::new`] checks.
-    pub fn with_accel(scene: Arc<Scene>, accel: Accel) -> Tracer {
+    /// As [`Tracer::new`], with the traversal on `simd` (a level the CPU lacks falls back to
+    /// [`SimdLevel::Portable`]). Every level computes the same bytes; this exists to show it.
+    pub fn with_simd(scene: Arc<Scene>, simd: SimdLevel) -> Result<Tracer, RenderError> {
+        validate::settings(&scene)?;
+        let accel = Accel::with_simd(&scene, simd)?;
         let stats = RenderStats {
             build_ms: accel.build_ms(),
             accel_bytes: accel.memory_bytes(),
             ..RenderStats::default()
         };
-        Tracer {
+        Ok(Tracer {
             shadows: scene.shadows(true),
             scene,
             accel,
             stats,
-        }
+        })
     }
 
     /// The scene being rendered.
@@ -102,8 +110,8 @@ impl Tracer {
         let counters = Counters::default();
         let y_band = band as u32 * TILE;
         for tx in 0..width.div_ceil(TILE) {
-            for by in (0..TILE).step_by(BLOCK as usize) {
-                for bx in (0..TILE).step_by(BLOCK as usize) {
+            for by in (0..TILE).step_by(BLOCK_H as usize) {
+                for bx in (0..TILE).step_by(BLOCK_W as usize) {
                     let (x0, y0) = (tx * TILE + bx, y_band + by);
                     if x0 >= width || y0 >= height {
                         continue;
@@ -111,7 +119,7 @@ impl Tracer {
                     let block = Block::containing(x0, y0, width, height);
                     let colors = render_block(&shader, &cam, &strata, &block, &counters);
                     for ly in 0..block.h {
-                        let row = ((y0 - y_band + ly) * width + x0) as usize;
+                        let row = (y0 - y_band + ly) as usize * width as usize + x0 as usize;
                         for lx in 0..block.w {
                             rows[row + lx as usize] = colors[lane_of(lx, ly)];
                         }
@@ -139,7 +147,7 @@ impl Renderer for Tracer {
         target.resize(width, height);
         let tiles = u64::from(width.div_ceil(TILE)) * u64::from(height.div_ceil(TILE));
         progress.start(tiles);
-        let band_len = (width * TILE) as usize;
+        let band_len = width as usize * TILE as usize;
         let this = &*self;
         let (shadow, secondary) = target
             .pixels

@@ -1,6 +1,7 @@
 //! Single-ray BVH8 traversal: the closest hit (`intersect`) and any hit (`occluded`), with the
-//! eight child boxes of a node tested at once ([`Lanes8`]) and the primitives one by one
-//! (`f32`, so a lane of the packet traversal computes exactly the same `t`).
+//! eight child boxes of a node tested at once ([`Lanes8`]), a triangle leaf's block of up to
+//! eight triangles at once, and spheres one by one (`f32`); every lane computes exactly the
+//! scalar routine, so the packet traversal finds the same `t`.
 //!
 //! Box tests are robust in the sense of PBRT's `Bounds3::IntersectP`: slabs are `(b − o)·(1/d)`
 //! (two exactly rounded operations), and the far distance is padded by [`FAR_PAD`] so rounding
@@ -29,6 +30,7 @@ pub(crate) struct NodeRay<V> {
 }
 
 impl<V: Lanes8> NodeRay<V> {
+    /// The ray in every lane, with its near slabs picked by the signs of its direction.
     #[inline(always)]
     pub(crate) fn new(ray: &Ray) -> Self {
         let d = ray.dir.to_array();

@@ -169,3 +169,14 @@ fn total_internal_reflection_sends_kt_into_the_reflection() {
     let got = tracer(s).trace_pixel(CENTRE, CENTRE);
     assert_close(got, Vec3::new(0.2, 0.4, 0.6), 1e-6);
 }
+
+/// A scene without objects shows its background everywhere.
+#[test]
+fn empty_scene_is_background() {
+    let mut s = scene(SIZE, SIZE, Vec3::ZERO, Vec3::NEG_Z, Vec3::Y);
+    s.settings.background = Vec3::new(0.1, 0.2, 0.3);
+    ambient(&mut s, Vec3::ONE);
+    let t = tracer(s);
+    assert_close(t.trace_pixel(0, 0), Vec3::new(0.1, 0.2, 0.3), 0.0);
+    assert_close(t.trace_pixel(CENTRE, CENTRE), Vec3::new(0.1, 0.2, 0.3), 0.0);
+}

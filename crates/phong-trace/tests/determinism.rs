@@ -128,8 +128,7 @@ fn render_with_threads(scene: &Scene, threads: usize) -> Image {
 fn assert_same_bits(a: &Image, b: &Image) {
     assert_eq!((a.width, a.height), (b.width, b.height));
     for (i, (p, q)) in a.pixels.iter().zip(&b.pixels).enumerate() {
-        let bits = |c: &Vec3| c.to_array().map(f32::to_bits);
-        assert_eq!(bits(p), bits(q), "pixel {} differs: {p} vs {q}", i);
+        assert_eq!(bits(*p), bits(*q), "pixel {} differs: {p} vs {q}", i);
     }
 }
 
@@ -153,6 +152,21 @@ fn jittered_samples_agree_across_threads() {
     );
 }
 
+/// The AVX2 and the portable lanes compute the same arithmetic: bit-identical images (where
+/// the CPU has no AVX2 both runs are portable and the test holds trivially).
+#[test]
+fn simd_levels_agree() {
+    let scene = Arc::new(busy_scene(4));
+    let render = |simd| {
+        let mut t = phong_trace::Tracer::with_simd(Arc::clone(&scene), simd).expect("valid");
+        t.render(&NoProgress).expect("a render")
+    };
+    assert_same_bits(
+        &render(phong_trace::SimdLevel::Avx2),
+        &render(phong_trace::SimdLevel::Portable),
+    );
+}
+
 /// `trace_pixel` gives exactly the rendered colour of every pixel (4 samples per pixel).
 #[test]
 fn trace_pixel_equals_render() {
@@ -162,11 +176,7 @@ fn trace_pixel_equals_render() {
     for y in 0..H {
         for x in 0..W {
             let (p, q) = (t.trace_pixel(x, y), image.get(x, y));
-            assert_eq!(
-                p.to_array().map(f32::to_bits),
-                q.to_array().map(f32::to_bits),
-                "({x}, {y})"
-            );
+            assert_eq!(bits(p), bits(q), "({x}, {y})");
         }
     }
 }
@@ -176,11 +186,7 @@ fn trace_pixel_equals_render() {
 #[test]
 fn busy_scene_has_structure() {
     let image = render_with_threads(&busy_scene(1), 2);
-    let mut colours: Vec<[u32; 3]> = image
-        .pixels
-        .iter()
-        .map(|c| c.to_array().map(f32::to_bits))
-        .collect();
+    let mut colours: Vec<[u32; 3]> = image.pixels.iter().map(|c| bits(*c)).collect();
     colours.sort_unstable();
     colours.dedup();
     assert!(colours.len() > 500, "{} distinct colours", colours.len());
@@ -229,4 +235,37 @@ fn stats_count_rays() {
     assert!(st.secondary_rays > 0, "{st:?}");
     assert!(st.accel_bytes > 0, "{st:?}");
     assert_eq!(t.name(), "trace");
+}
+
+/// The first 64 lights get their shadow rays in packets, the others one ray at a time: 70
+/// copies of a light (each 1/70 as bright) cast the same shadows as the light itself, so the
+/// two images agree to rounding.
+#[test]
+fn lights_beyond_the_packet_limit_cast_the_same_shadows() {
+    let copies = 70;
+    let one = busy_scene(1);
+    let mut many = one.clone();
+    many.lights.clear();
+    for l in &one.lights {
+        match l {
+            Light::Point(p) => {
+                for _ in 0..copies {
+                    many.lights.push(Light::Point(PointLight {
+                        diffuse: p.diffuse / copies as f32,
+                        specular: p.specular / copies as f32,
+                        ..p.clone()
+                    }));
+                }
+            }
+            other => many.lights.push(other.clone()),
+        }
+    }
+    let (a, b) = (render_with_threads(&one, 2), render_with_threads(&many, 2));
+    let worst = a
+        .pixels
+        .iter()
+        .zip(&b.pixels)
+        .map(|(p, q)| (*p - *q).abs().max_element())
+        .fold(0.0, f32::max);
+    assert!(worst < 1e-4, "largest difference {worst}");
 }

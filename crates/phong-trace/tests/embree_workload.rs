@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use phong_model::{DirectionalLight, Light, Material, PointLight, Vec3};
+use phong_model::{Attenuation, DirectionalLight, Light, Material, SpotCone, SpotLight, Vec3};
 
 const W: u32 = 32;
 const H: u32 = 24;
@@ -19,10 +19,8 @@ fn checksums_of_a_floor_under_three_lights() {
     let m = material(&mut s, Material::default());
     plane(&mut s, Vec3::ZERO, Vec3::Y, m);
     ambient(&mut s, Vec3::splat(0.1));
-    s.lights
-        .push(Light::Point(PointLight::new(Vec3::new(0.0, 5.0, -3.0))));
-    s.lights
-        .push(Light::Point(PointLight::new(Vec3::new(0.0, -2.0, -3.0))));
+    point_light(&mut s, Vec3::new(0.0, 5.0, -3.0));
+    point_light(&mut s, Vec3::new(0.0, -2.0, -3.0));
     s.lights
         .push(Light::Directional(DirectionalLight::new(Vec3::NEG_Y)));
     let r = tracer(s).cast_embree_workload();
@@ -47,8 +45,7 @@ fn an_occluder_removes_some_lights() {
     let m = material(&mut s, Material::default());
     plane(&mut s, Vec3::ZERO, Vec3::Y, m);
     sphere(&mut s, Vec3::new(0.0, 1.0, -6.0), 0.5, m);
-    s.lights
-        .push(Light::Point(PointLight::new(Vec3::new(0.0, 4.0, -6.0))));
+    point_light(&mut s, Vec3::new(0.0, 4.0, -6.0));
     let r = tracer(s).cast_embree_workload();
     assert_eq!(
         r.hit_fraction, 1.0,
@@ -58,4 +55,49 @@ fn an_occluder_removes_some_lights() {
         r.unoccluded_per_hit > 0.5 && r.unoccluded_per_hit < 1.0,
         "{r:?}"
     );
+}
+
+/// A directional light's shadow ray is unbounded (`tfar = ∞`): a ceiling 100 units up blocks
+/// the sun for every hit, while a point light under the ceiling stays visible (its ray stops
+/// 1e-4 short of the light). Ambient lights cast no rays at all: 1 unoccluded of 2 rays.
+#[test]
+fn directional_rays_reach_infinity() {
+    let mut s = scene(W, H, Vec3::Y, Vec3::new(0.0, 1.0, -1.0), Vec3::Y);
+    let m = material(&mut s, Material::default());
+    plane(&mut s, Vec3::ZERO, Vec3::Y, m);
+    plane(&mut s, Vec3::new(0.0, 100.0, 0.0), Vec3::NEG_Y, m);
+    ambient(&mut s, Vec3::splat(0.1));
+    s.lights
+        .push(Light::Directional(DirectionalLight::new(Vec3::NEG_Y)));
+    point_light(&mut s, Vec3::new(0.0, 5.0, -3.0));
+    let r = tracer(s).cast_embree_workload();
+    // Looking along the horizon between two planes: every ray hits one of them.
+    assert_eq!(r.hit_fraction, 1.0);
+    assert_eq!(r.shadow_rays, u64::from(W * H) * 2);
+    // Floor hits see the point light but not the sun (the ceiling is in the way); ceiling
+    // hits start 1e-4 below it (the normal facing the eye points down), see the point light
+    // below, and their sun ray goes straight back up into the ceiling: one light each.
+    assert_eq!(r.unoccluded_per_hit, 1.0);
+}
+
+/// Embree's rays ignore the spot cone and `n·l`: a spot light above the floor pointing up
+/// (away from every hit) still gets one ray per hit, and nothing blocks it — 1 unoccluded
+/// light per hit, although the spot lights nothing.
+#[test]
+fn cones_are_not_tested() {
+    let mut s = scene(W, H, Vec3::Y, Vec3::new(0.0, 1.0, -1.0), Vec3::Y);
+    let m = material(&mut s, Material::default());
+    plane(&mut s, Vec3::ZERO, Vec3::Y, m);
+    s.lights.push(Light::Spot(SpotLight {
+        position: Vec3::new(0.0, 3.0, -4.0),
+        direction: Vec3::Y,
+        diffuse: Vec3::ONE,
+        specular: Vec3::ONE,
+        ambient: Vec3::ZERO,
+        attenuation: Attenuation::default(),
+        cone: SpotCone::new(10f32.to_radians()),
+    }));
+    let r = tracer(s).cast_embree_workload();
+    assert_eq!(r.shadow_rays, 384);
+    assert_eq!(r.unoccluded_per_hit, 1.0);
 }

@@ -2,12 +2,15 @@
 //!
 //! ```text
 //! cargo run --release -p phong-trace --example bench -- SCENE.json [--analytic]
-//!     [--threads 2] [--frames 5] [--shadows on|off|both] [--embree] [--out image.ppm]
+//!     [--threads 2] [--frames 5] [--shadows on|off|both] [--embree] [--single] [--mirror]
+//!     [--out image.ppm]
 //! ```
 //!
 //! Prints the BVH build time and size, then per shadow setting the median frame time over
 //! `--frames` frames (after one warm-up) and the rays per second (primary + shadow), and with
-//! `--embree` the Embree workload's timings and checksums (`bench/embree/README.md`).
+//! `--embree` the Embree workload's timings and checksums (`bench/embree/README.md`). `--single`
+//! also times one-ray-at-a-time primary rays; `--mirror` makes every surface a half mirror with
+//! `max_depth` 3, to time secondary rays.
 
 mod obj;
 mod scene_json;
@@ -26,6 +29,7 @@ struct Args {
     shadows: Vec<bool>,
     embree: bool,
     single: bool,
+    mirror: bool,
     out: Option<PathBuf>,
 }
 
@@ -38,6 +42,7 @@ fn parse_args() -> Result<Args, String> {
         shadows: vec![true, false],
         embree: false,
         single: false,
+        mirror: false,
         out: None,
     };
     let mut it = std::env::args().skip(1);
@@ -47,6 +52,7 @@ fn parse_args() -> Result<Args, String> {
             "--analytic" => a.analytic = true,
             "--embree" => a.embree = true,
             "--single" => a.single = true,
+            "--mirror" => a.mirror = true,
             "--threads" => a.threads = value()?.parse().map_err(|e| format!("{e}"))?,
             "--frames" => a.frames = value()?.parse().map_err(|e| format!("{e}"))?,
             "--out" => a.out = Some(PathBuf::from(value()?)),
@@ -64,7 +70,7 @@ fn parse_args() -> Result<Args, String> {
     if a.scene.as_os_str().is_empty() {
         return Err(
             "usage: bench SCENE.json [--analytic] [--threads N] [--frames N] \
-                    [--shadows on|off|both] [--embree] [--out image.ppm]"
+                    [--shadows on|off|both] [--embree] [--single] [--mirror] [--out image.ppm]"
                 .into(),
         );
     }
@@ -134,6 +140,13 @@ fn run(args: &Args, base: Scene) -> Result<(), String> {
         .unwrap_or("?");
     let kind = if args.analytic { "analytic" } else { "mesh" };
     let mut scene = base;
+    if args.mirror {
+        // Every surface a half mirror, three bounces: a workload of secondary rays.
+        for m in &mut scene.materials {
+            m.reflect = phong_model::Vec3::splat(0.5);
+        }
+        scene.settings.max_depth = 3;
+    }
     for &shadows in &args.shadows {
         scene.settings.shadows = Some(shadows);
         let start = Instant::now();
@@ -152,7 +165,15 @@ fn run(args: &Args, base: Scene) -> Result<(), String> {
             tracer.accel().node_count(),
             rayon::current_num_threads(),
         );
-        println!("  {}", tracer.accel().debug_tree());
+        let ts = tracer.accel().tree_stats();
+        println!(
+            "  tree: {} nodes, {} leaves of {:.2} primitives on average, depth {}, SAH cost {:.1}",
+            ts.nodes,
+            ts.leaves,
+            ts.leaf_primitives as f64 / ts.leaves.max(1) as f64,
+            ts.max_depth,
+            ts.sah_cost,
+        );
         let mut image = phong_model::Image::default();
         let mut times = Vec::new();
         let mut cpu = 0.0;
@@ -171,13 +192,14 @@ fn run(args: &Args, base: Scene) -> Result<(), String> {
         let ms = median(times);
         let rays = st.primary_rays + st.shadow_rays;
         println!(
-            "  shadows {}: frame {ms:.1} ms (median of {}; {:.0} CPU ms per frame), {} primary + {} shadow rays, {:.2} Mrays/s",
+            "  shadows {}: frame {ms:.1} ms (median of {}; {:.0} CPU ms per frame), {} primary + {} shadow + {} secondary rays, {:.2} Mrays/s",
             if shadows { "on " } else { "off" },
             args.frames,
             cpu / args.frames.max(1) as f64,
             st.primary_rays,
             st.shadow_rays,
-            rays as f64 / (ms * 1e3),
+            st.secondary_rays,
+            (rays + st.secondary_rays) as f64 / (ms * 1e3),
         );
         if let Some(out) = &args.out {
             write_ppm(out, &image).map_err(|e| e.to_string())?;

@@ -71,6 +71,13 @@ pub fn plane(scene: &mut Scene, point: Vec3, normal: Vec3, material: u32) {
     }));
 }
 
+/// Adds a white point light of intensity 1 without attenuation.
+pub fn point_light(scene: &mut Scene, position: Vec3) {
+    scene
+        .lights
+        .push(Light::Point(phong_model::PointLight::new(position)));
+}
+
 /// Adds an ambient light.
 pub fn ambient(scene: &mut Scene, color: Vec3) {
     scene.lights.push(Light::Ambient(AmbientLight { color }));
@@ -89,4 +96,9 @@ pub fn assert_close(got: Vec3, want: Vec3, tol: f32) {
         "got {got}, want {want} (difference {})",
         (got - want).abs()
     );
+}
+
+/// The bit patterns of a colour, for exact comparisons.
+pub fn bits(c: Vec3) -> [u32; 3] {
+    c.to_array().map(f32::to_bits)
 }
