@@ -1,0 +1,102 @@
+//! The rasterizer agrees with the ray tracer where the two should: shadow-free,
+//! reflection-free scenes, 8-bit output. At least 99 % of pixels within 2/255 in every channel
+//! (the rest are at silhouettes, where a pixel centre falls on one side of an edge in one back
+//! end and on the other in the other).
+//!
+//! Scenes: golden scenes without mirrors or glass (shadows off), the Phong-shaded example mesh,
+//! the Cornell box from the shared assets (skipped with a message where they are absent), and any
+//! scene files listed in `PHONG_AGREE_SCENES` (separated by `:`), e.g. the shared bench scenes.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The largest difference, in 8-bit steps, that counts as agreement.
+const TOLERANCE: u8 = 2;
+/// The fraction of pixels that must agree.
+const MIN_AGREEING: f64 = 0.99;
+
+fn render(scene: &Path, backend: &str, out: &Path) -> image::RgbImage {
+    let o = Command::new(env!("CARGO_BIN_EXE_phong"))
+        .arg("render")
+        .arg(scene)
+        .arg("-o")
+        .arg(out)
+        .args(["--backend", backend, "--shadows", "off", "--quiet"])
+        .output()
+        .expect("run phong");
+    assert!(
+        o.status.success(),
+        "{backend} on {}: {}",
+        scene.display(),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    image::open(out).unwrap().to_rgb8()
+}
+
+fn agree(scene: &Path) {
+    let dir = tempfile::tempdir().unwrap();
+    let t = render(scene, "trace", &dir.path().join("trace.png"));
+    let r = render(scene, "raster", &dir.path().join("raster.png"));
+    assert_eq!(t.dimensions(), r.dimensions());
+    let total = (t.width() * t.height()) as usize;
+    let bad = t
+        .pixels()
+        .zip(r.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(x, y)| x.abs_diff(y) > TOLERANCE))
+        .count();
+    let fraction = 1.0 - bad as f64 / total as f64;
+    println!(
+        "{}: {:.4} % of pixels agree",
+        scene.display(),
+        100.0 * fraction
+    );
+    assert!(
+        fraction >= MIN_AGREEING,
+        "{}: only {:.3} % of pixels within {TOLERANCE}/255 ({bad} of {total} differ)",
+        scene.display(),
+        100.0 * fraction
+    );
+}
+
+fn workspace() -> PathBuf {
+    common::crate_dir().join("../..")
+}
+
+/// Golden scenes without mirrors or glass, with shadows turned off.
+#[test]
+fn golden_scenes() {
+    for name in ["lights", "blinn"] {
+        agree(&common::tests_dir("golden").join(format!("{name}.toml")));
+    }
+}
+
+/// The example mesh with smooth normals and Phong shading.
+#[test]
+fn example_mesh() {
+    agree(&workspace().join("examples/scenes/shading-phong.toml"));
+}
+
+/// The Cornell box OBJ with the default rig.
+#[test]
+fn cornell_box() {
+    let p = workspace().join("../shared/assets/mcguire-cornell-box/CornellBox-Original.obj");
+    if !p.exists() {
+        println!("skipped: {} is absent", p.display());
+        return;
+    }
+    agree(&p);
+}
+
+/// Extra scenes from `PHONG_AGREE_SCENES`, for the big bench scenes that are not in the repo.
+#[test]
+fn listed_scenes() {
+    let Ok(list) = std::env::var("PHONG_AGREE_SCENES") else {
+        println!("no PHONG_AGREE_SCENES given");
+        return;
+    };
+    for p in list.split(':').filter(|s| !s.is_empty()) {
+        agree(Path::new(p));
+    }
+}
