@@ -9,7 +9,7 @@
 use crate::clip::ClipPlanes;
 use crate::closed::Component;
 use crate::raster::{footprint, ScreenVertex, OUT_NEAR};
-use crate::scene_data::{SceneData, INFO_TWO_SIDED};
+use crate::scene_data::SceneData;
 use crate::tiles::TileGrid;
 use crate::view::View;
 use rayon::prelude::*;
@@ -148,8 +148,10 @@ fn bin_triangle(
         vertices[b as usize],
         vertices[c as usize],
     ];
-    let cull_back = data.triangle_info[t as usize] & INFO_TWO_SIDED == 0
-        || cull_component[data.triangle_components[t as usize] as usize];
+    // Only back faces that can never show are culled (a closed mesh seen from outside): a
+    // one-sided back face is drawn, and the shader gives it emission and ambient only, as
+    // MODEL.md and the tracer have it.
+    let cull_back = cull_component[data.triangle_components[t as usize] as usize];
     let outside = v[0].outside | v[1].outside | v[2].outside;
     if outside == 0 {
         push(tiles, &v, t, cull_back, &mut chunk.bins);

@@ -15,9 +15,9 @@
 //!   whose results never depend on which thread ran them.
 //! - Only the first surface is shaded (local illumination): mirrors and glass (`reflect`,
 //!   `transmit`) are the tracer's, so the two agree with the tracer's `max_depth = 1`.
-//! - One-sided meshes have their back faces culled, as OpenGL does: an open one-sided mesh
-//!   seen from behind shows what lies behind it, where the tracer shows its back (emission and
-//!   ambient only). Closed meshes ([`closed`]) also skip back faces that can never show.
+//! - One-sided meshes are not culled: their back faces are drawn with emission and ambient
+//!   only, as MODEL.md says and the tracer does. Only back faces that can never show are
+//!   skipped: those of closed meshes ([`closed`]) while the eye is outside them.
 //!
 //! ```
 //! use phong_model::{Light, Material, Object, PointLight, Renderer, Scene, Sphere, Vec3};

@@ -118,10 +118,11 @@ fn flat_faces_are_uniform_and_phong_is_not() {
     assert_ne!(b.get(25, 45), b.get(40, 44));
 }
 
-/// A one-sided triangle seen from behind is culled (the background shows); two-sided it is
-/// drawn, lit by its ambient term.
+/// A one-sided triangle seen from behind is drawn (not culled) with emission and ambient only
+/// (MODEL.md), the same value the tracer gives; two-sided it is drawn too. (The lights are on
+/// the far side, so the flipped two-sided normal faces away from them: ambient as well.)
 #[test]
-fn one_sided_back_faces_are_culled() {
+fn one_sided_back_faces_get_only_ambient() {
     let mut s = base_scene(lights());
     s.camera.eye = Vec3::new(0.0, 0.0, -3.0);
     let mut one = s.clone();
@@ -134,7 +135,20 @@ fn one_sided_back_faces_are_culled() {
         ShadingMode::Phong,
         true,
     ))));
-    assert_eq!(render(one).get(32, 36), Vec3::ZERO);
+    let mut one_trace = one.clone();
+    one_trace.settings.shadows = Some(false);
+    one_trace.settings.max_depth = 1;
+    let traced = phong_trace::Tracer::new(Arc::new(one_trace))
+        .unwrap()
+        .render(&phong_model::NoProgress)
+        .unwrap()
+        .get(32, 36);
+    let back = render(one).get(32, 36);
+    assert!(back.x > 0.0, "the back face must be drawn: {back}");
+    assert!(
+        (back - traced).abs().max_element() < 1e-4,
+        "raster {back} vs trace {traced}"
+    );
     assert!(render(two).get(32, 36).x > 0.0);
 }
 
