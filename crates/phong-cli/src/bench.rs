@@ -67,21 +67,10 @@ fn frames(
         let mut renderer = backend::create(args.overrides.backend, scene)?;
         let setup_ms = ms(t);
         let mut image = Image::default();
-        for _ in 0..args.warmup {
-            renderer.render_into(&mut image, &NoProgress)?;
-        }
-        let mut times = Vec::with_capacity(args.frames as usize);
-        for _ in 0..args.frames {
-            let t = Instant::now();
-            renderer.render_into(&mut image, &NoProgress)?;
-            times.push(ms(t));
-        }
-        let (median, min, max) = median_min_max(&mut times);
+        let (median, _) = timed(args, report, || {
+            renderer.render_into(&mut image, &NoProgress)
+        })?;
         let stats = renderer.stats();
-        report["frames"] = json!(args.frames);
-        report["median_ms"] = json!(median);
-        report["min_ms"] = json!(min);
-        report["max_ms"] = json!(max);
         report["fps"] = json!(1000.0 / median);
         report["setup_ms"] = json!(setup_ms);
         if args.overrides.backend == BackendKind::Trace {
@@ -108,25 +97,9 @@ fn embree_rays(
     }
     pool.install(|| -> Result<()> {
         let tracer = phong_trace::Tracer::new(scene)?;
-        for _ in 0..args.warmup {
-            tracer.cast_embree_workload();
-        }
-        let mut times = Vec::new();
-        let mut last = None;
-        for _ in 0..args.frames {
-            let t = Instant::now();
-            let r = tracer.cast_embree_workload();
-            times.push(ms(t));
-            last = Some(r);
-        }
-        let r = last.ok_or_else(|| anyhow!("no frame was cast"))?;
-        let (median, min, max) = median_min_max(&mut times);
+        let (median, r) = timed(args, report, || Ok(tracer.cast_embree_workload()))?;
         let rays = (r.primary_rays + r.shadow_rays) as f64;
         report["workload"] = json!("embree");
-        report["frames"] = json!(args.frames);
-        report["median_ms"] = json!(median);
-        report["min_ms"] = json!(min);
-        report["max_ms"] = json!(max);
         report["primary_ms"] = json!(r.primary_ms);
         report["shadow_ms"] = json!(r.shadow_ms);
         report["bvh_build_ms"] = json!(phong_model::Renderer::stats(&tracer).build_ms);
@@ -137,6 +110,33 @@ fn embree_rays(
         report["unoccluded_per_hit"] = json!(r.unoccluded_per_hit);
         Ok(())
     })
+}
+
+/// Runs `frame` `--warmup` times untimed, then `--frames` times timed; writes `frames`,
+/// `median_ms`, `min_ms` and `max_ms` into the report and returns the median and the last
+/// frame's result.
+fn timed<T>(
+    args: &BenchArgs,
+    report: &mut serde_json::Value,
+    mut frame: impl FnMut() -> Result<T, phong_model::RenderError>,
+) -> Result<(f64, T)> {
+    for _ in 0..args.warmup {
+        frame()?;
+    }
+    let mut times = Vec::with_capacity(args.frames as usize);
+    let mut last = None;
+    for _ in 0..args.frames {
+        let t = Instant::now();
+        last = Some(frame()?);
+        times.push(ms(t));
+    }
+    let last = last.ok_or_else(|| anyhow!("--frames 0: time at least one frame"))?;
+    let (median, min, max) = median_min_max(&mut times);
+    report["frames"] = json!(args.frames);
+    report["median_ms"] = json!(median);
+    report["min_ms"] = json!(min);
+    report["max_ms"] = json!(max);
+    Ok((median, last))
 }
 
 fn ms(t: Instant) -> f64 {
