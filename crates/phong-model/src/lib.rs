@@ -27,6 +27,7 @@ pub mod output;
 pub mod renderer;
 pub mod scene;
 pub mod shade;
+pub mod terms;
 pub mod texture;
 
 pub use camera::Camera;
@@ -42,6 +43,7 @@ pub use output::OutputTransform;
 pub use renderer::{NoProgress, Progress, RenderError, RenderStats, Renderer};
 pub use scene::{Mesh, Object, Plane, RenderSettings, Scene, ShadingMode, Sphere};
 pub use shade::{shade, shade_terms, SpecularModel, SurfacePoint, Terms};
+pub use terms::{shade_masked, shade_terms_masked, TermMask};
 pub use texture::Texture;
 
 /// An RGB colour in linear light, one `f32` per channel, unbounded above (HDR).

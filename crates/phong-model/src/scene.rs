@@ -2,7 +2,7 @@
 //! objects, all in world space with angles in radians. Loaders (`phong-scene`) build it; back
 //! ends only read it.
 
-use crate::{Camera, Color, Light, Material, OutputTransform, SpecularModel};
+use crate::{Camera, Color, Light, Material, OutputTransform, SpecularModel, TermMask};
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 
@@ -25,6 +25,9 @@ pub struct RenderSettings {
     pub shadows: Option<bool>,
     /// The most surfaces one path may hit (default 5; 1 shades the first hit alone).
     pub max_depth: u32,
+    /// The terms kept at each camera ray's first hit (default: all; passes and the viewer
+    /// narrow it). Not part of the scene file.
+    pub terms: TermMask,
 }
 
 impl Default for RenderSettings {
@@ -38,6 +41,7 @@ impl Default for RenderSettings {
             samples: 1,
             shadows: None,
             max_depth: 5,
+            terms: TermMask::ALL,
         }
     }
 }

@@ -88,6 +88,7 @@ pub fn load(path: &Path, analytic: bool) -> Result<Scene, String> {
         samples: 1,
         shadows: Some(true),
         max_depth: 1,
+        ..RenderSettings::default()
     };
     let mut lights = vec![Light::Ambient(AmbientLight {
         color: vec3(&doc, "ambient")?,
