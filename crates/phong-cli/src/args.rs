@@ -22,6 +22,10 @@ pub enum Command {
     Check(CheckArgs),
     /// Time a back end on a scene: load once, render N frames, print median/min/max ms.
     Bench(BenchArgs),
+    /// Explain one pixel: its rays, hits, every light's terms, the sum and the 8-bit value.
+    Explain(crate::explain::ExplainArgs),
+    /// Open the interactive viewer: orbit, edit lights and materials, switch back ends.
+    View(crate::view::ViewArgs),
 }
 
 impl Default for Command {
@@ -38,6 +42,8 @@ pub enum BackendKind {
     Trace,
     /// The tiled, multithreaded SIMD rasterizer (local illumination, shadow maps).
     Raster,
+    /// The wgpu back end: headless, on any GPU or Mesa's software Vulkan (local illumination).
+    Gpu,
 }
 
 impl BackendKind {
@@ -46,6 +52,7 @@ impl BackendKind {
         match self {
             BackendKind::Trace => "trace",
             BackendKind::Raster => "raster",
+            BackendKind::Gpu => "gpu",
         }
     }
 }
@@ -96,6 +103,10 @@ pub struct RenderArgs {
     /// No progress bar and no messages other than errors.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Also write these passes beside the output, as linear EXR (`out.png` → `out.ambient.exr`):
+    /// emission, ambient, diffuse, specular, reflection, transmission, light:N, normal, depth.
+    #[arg(long, value_name = "LIST", value_parser = crate::passes::parse_list)]
+    pub passes: Option<crate::passes::PassList>,
 }
 
 /// The default output file of `phong render`.
@@ -109,6 +120,7 @@ impl Default for RenderArgs {
             output: DEFAULT_OUTPUT.into(),
             overrides: Overrides::default(),
             quiet: false,
+            passes: None,
         }
     }
 }

@@ -6,9 +6,12 @@ mod args;
 mod backend;
 mod bench;
 mod check;
+mod explain;
+mod passes;
 mod progress;
 mod render;
 mod setup;
+mod view;
 
 use clap::Parser;
 use std::process::ExitCode;
@@ -26,6 +29,8 @@ fn main() -> ExitCode {
         args::Command::Render(a) => render::run(a),
         args::Command::Check(a) => check::run(a),
         args::Command::Bench(a) => bench::run(a),
+        args::Command::Explain(a) => explain::run(a),
+        args::Command::View(a) => view::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,7 +1,7 @@
 //! `phong render [SCENE] [-o FILE] ...`: load, override, render, write atomically.
 
 use crate::args::RenderArgs;
-use crate::{backend, progress, setup};
+use crate::{backend, passes, progress, setup};
 use anyhow::{Context, Result};
 use phong_output::Format;
 use std::sync::Arc;
@@ -15,6 +15,9 @@ pub fn run(args: RenderArgs) -> Result<()> {
     let limits = setup::limits()?;
     let mut loaded = setup::load(args.scene.as_deref(), limits)?;
     setup::apply(&mut loaded.scene, &args.overrides, &limits)?;
+    if let Some(list) = &args.passes {
+        passes::check(list, &loaded.scene)?;
+    }
     if !args.quiet {
         setup::print_warnings(&loaded, args.scene.as_deref());
     }
@@ -37,6 +40,15 @@ pub fn run(args: RenderArgs) -> Result<()> {
             scene.settings.samples,
             started.elapsed().as_secs_f64()
         );
+    }
+    if let Some(list) = &args.passes {
+        let written =
+            pool.install(|| passes::write_all(list, &scene, args.overrides.backend, &args.output))?;
+        if !args.quiet {
+            for path in written {
+                eprintln!("wrote {}", path.display());
+            }
+        }
     }
     Ok(())
 }

@@ -51,7 +51,13 @@ fn available_memory_bytes() -> Option<u64> {
 /// Loads `path` (or the demo scene when `None`) with `limits`.
 pub fn load(path: Option<&Path>, limits: Limits) -> Result<Loaded> {
     match path {
-        Some(p) => Ok(phong_scene::load(p, &LoadOptions { limits })?),
+        Some(p) => Ok(phong_scene::load(
+            p,
+            &LoadOptions {
+                limits,
+                ..LoadOptions::default()
+            },
+        )?),
         None => Ok(phong_scene::demo_scene()),
     }
 }

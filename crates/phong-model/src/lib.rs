@@ -19,19 +19,22 @@
 //! ```
 
 pub mod camera;
+pub mod gpu_layout;
 pub mod image;
 pub mod light;
 pub mod limits;
 pub mod material;
+pub mod normal_map;
 pub mod output;
 pub mod renderer;
 pub mod scene;
 pub mod shade;
+pub mod shade_vectors;
 pub mod terms;
 pub mod texture;
 
 pub use camera::Camera;
-pub use glam::{Vec2, Vec3};
+pub use glam::{Vec2, Vec3, Vec4};
 pub use image::Image;
 pub use light::{
     AmbientLight, Attenuation, DirectionalLight, Light, LightSample, PointLight, SpotCone,
@@ -39,6 +42,7 @@ pub use light::{
 };
 pub use limits::{LimitError, Limits};
 pub use material::{Material, ShadingMaterial};
+pub use normal_map::{perturb_normal, NormalMap, DEFAULT_NORMAL_SCALE};
 pub use output::OutputTransform;
 pub use renderer::{NoProgress, Progress, RenderError, RenderStats, Renderer};
 pub use scene::{Mesh, Object, Plane, RenderSettings, Scene, ShadingMode, Sphere};

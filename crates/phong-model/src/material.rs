@@ -4,7 +4,7 @@
 //! A [`Material`] belongs to the scene; [`Material::at`] evaluates its maps at a texture
 //! coordinate and gives the [`ShadingMaterial`] that [`crate::shade`] takes.
 
-use crate::{Color, Texture};
+use crate::{Color, NormalMap, Texture};
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 
@@ -44,6 +44,11 @@ pub struct Material {
     pub ambient_map: Option<Arc<Texture>>,
     /// `map_Ns`: multiplies `α` (its red channel, linear).
     pub shininess_map: Option<Arc<Texture>>,
+    /// Multiplies `ke` (glTF `emissiveTexture`; linear RGB, decoded from sRGB).
+    pub emission_map: Option<Arc<Texture>>,
+    /// A tangent-space normal map (glTF `normalTexture`, OBJ `bump`/`norm`); it needs the
+    /// mesh's tangents and texture coordinates, see [`crate::perturb_normal`].
+    pub normal_map: Option<NormalMap>,
 }
 
 impl Default for Material {
@@ -62,17 +67,21 @@ impl Default for Material {
             specular_map: None,
             ambient_map: None,
             shininess_map: None,
+            emission_map: None,
+            normal_map: None,
         }
     }
 }
 
 impl Material {
-    /// Whether any texture map is attached (then [`Material::at`] needs a texture coordinate).
+    /// Whether any map of the coefficients is attached (then [`Material::at`] needs a texture
+    /// coordinate). The normal map is not counted: it changes the normal, not the coefficients.
     pub fn has_maps(&self) -> bool {
         self.diffuse_map.is_some()
             || self.specular_map.is_some()
             || self.ambient_map.is_some()
             || self.shininess_map.is_some()
+            || self.emission_map.is_some()
     }
 
     /// The coefficients at texture coordinate `uv` (maps sampled bilinearly, repeating).
@@ -96,6 +105,9 @@ impl Material {
         }
         if let Some(t) = &self.shininess_map {
             m.shininess *= t.sample(uv).x;
+        }
+        if let Some(t) = &self.emission_map {
+            m.emission *= t.sample(uv);
         }
         m
     }

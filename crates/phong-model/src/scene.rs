@@ -3,7 +3,7 @@
 //! ends only read it.
 
 use crate::{Camera, Color, Light, Material, OutputTransform, SpecularModel, TermMask};
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use std::sync::Arc;
 
 /// The `[render]` settings of a scene, with the defaults of `MODEL.md`.
@@ -107,6 +107,9 @@ pub struct Mesh {
     pub normals: Vec<Vec3>,
     /// Texture coordinates, one per position, or empty.
     pub uvs: Vec<Vec2>,
+    /// Unit tangents (xyz, along increasing u) with the bitangent's handedness ±1 in w, one
+    /// per position, or empty; normal maps need them (see [`crate::perturb_normal`]).
+    pub tangents: Vec<Vec4>,
     /// Triangles as indices into the vertex arrays, counter-clockwise seen from the front.
     pub triangles: Vec<[u32; 3]>,
     /// The material of each triangle (index into [`Scene::materials`]).
@@ -121,6 +124,11 @@ impl Mesh {
     /// Whether the mesh has one normal per vertex.
     pub fn has_normals(&self) -> bool {
         !self.normals.is_empty()
+    }
+
+    /// Whether the mesh has one tangent per vertex.
+    pub fn has_tangents(&self) -> bool {
+        !self.tangents.is_empty()
     }
 
     /// Whether the mesh has one texture coordinate per vertex.

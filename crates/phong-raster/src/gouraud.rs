@@ -1,12 +1,12 @@
 //! Gouraud shading: the model evaluated once per vertex (and material) with the normative
-//! scalar [`phong_model::shade()`], and the colours interpolated across each triangle by the
+//! scalar [`phong_model::shade_masked()`] (the scene's [`phong_model::TermMask`]), and the colours interpolated across each triangle by the
 //! shading pass ([`crate::surface`]). The view vector is the vertex's own, towards the eye, and
 //! a textured material is sampled at the vertex's texture coordinate, so texture detail
 //! between vertices is lost, as in classic per-vertex lighting.
 
 use crate::scene_data::SceneData;
 use glam::Vec3;
-use phong_model::{shade, LightSample, SurfacePoint};
+use phong_model::{shade_masked, LightSample, SurfacePoint};
 use rayon::prelude::*;
 
 /// Vertices lit per parallel task.
@@ -43,11 +43,12 @@ pub fn vertex_colors(
                     two_sided: slot.two_sided,
                 };
                 let (n, _) = point.facing_normal();
-                *c = shade(
+                *c = shade_masked(
                     &point,
                     &material,
                     &scene.lights,
                     scene.settings.specular,
+                    &scene.settings.terms,
                     &mut |j, s| visible(j, p, n, s),
                 );
             }

@@ -13,6 +13,14 @@
 //!   ordered-grid supersampling ([`aa`]).
 //! - Output is the same bytes for any thread count: work is split into fixed chunks and tiles
 //!   whose results never depend on which thread ran them.
+//! - The visibility pass keeps, per sample, the primitive id, the depth key and (for
+//!   triangles) the perspective-correct barycentric weights, so shading rebuilds a triangle's
+//!   point from them without intersecting the primary ray again.
+//! - The geometry stage (transform, clip, bin) is reused by the next frame while the objects
+//!   and the camera stay the same (a benchmark; a viewer changing lights or materials).
+//! - `scene.settings.terms` ([`phong_model::TermMask`]) is honoured at every pixel: only the
+//!   kept terms and lights are summed, and the background belongs to the emission term.
+//!   Reflection and transmission do not exist here, so those passes are black.
 //! - Only the first surface is shaded (local illumination): mirrors and glass (`reflect`,
 //!   `transmit`) are the tracer's, so the two agree with the tracer's `max_depth = 1`.
 //! - One-sided meshes are not culled: their back faces are drawn with emission and ambient

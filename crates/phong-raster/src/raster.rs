@@ -120,8 +120,8 @@ pub fn footprint(v: &[ScreenVertex; 3], w: u32, h: u32) -> Option<Footprint> {
     })
 }
 
-/// A tile's visibility buffers: one depth key and one primitive id per sample, row-major over
-/// the tile's rectangle.
+/// A tile's visibility buffers: one depth key, one primitive id and the barycentric coordinates
+/// of the triangle there per sample, row-major over the tile's rectangle.
 pub struct TileTarget<'a> {
     /// The samples this tile covers.
     pub rect: TileRect,
@@ -129,21 +129,55 @@ pub struct TileTarget<'a> {
     pub depth: &'a mut [f32],
     /// Primitive ids, or empty for a depth-only target (a shadow map).
     pub ids: &'a mut [u32],
+    /// Where a triangle won the sample: `(u·key, v·key)`, the perspective-correct weights of
+    /// its vertices 1 and 2 (vertex 0 has `1 − u − v`) times the sample's depth key, or
+    /// [`NO_BARY`] for a clipped piece (whose vertices are not the triangle's). Empty when
+    /// `ids` is. Not meaningful elsewhere.
+    pub bary: &'a mut [[f32; 2]],
 }
 
+/// The barycentric pair of a clipped piece: the shading pass intersects the ray instead.
+pub const NO_BARY: [f32; 2] = [f32::NAN, f32::NAN];
+
 /// Draws one triangle into `t` with id `id`: samples inside it (top-left rule) whose depth key
-/// is larger than the buffer's get its key and id. Back faces are skipped when `cull_back`.
-pub fn draw_triangle(v: &[ScreenVertex; 3], id: u32, cull_back: bool, t: &mut TileTarget) {
+/// is larger than the buffer's get its key, id and barycentric coordinates (`exact`: `v` are
+/// the triangle's own vertices in its order; otherwise [`NO_BARY`]). Back faces are skipped
+/// when `cull_back`.
+pub fn draw_triangle(
+    v: &[ScreenVertex; 3],
+    id: u32,
+    cull_back: bool,
+    exact: bool,
+    t: &mut TileTarget,
+) {
+    // Two instantiations: a depth-only target (shadow maps) keeps the inner loops minimal.
+    if t.ids.is_empty() {
+        draw::<false>(v, id, cull_back, exact, t)
+    } else {
+        draw::<true>(v, id, cull_back, exact, t)
+    }
+}
+
+#[inline(always)]
+fn draw<const IDS: bool>(
+    v: &[ScreenVertex; 3],
+    id: u32,
+    cull_back: bool,
+    exact: bool,
+    t: &mut TileTarget,
+) {
     let (mut xs, mut ys, area) = snap(v);
     if area == 0 || (cull_back && area > 0) {
         return;
     }
     let mut v = *v;
-    if area < 0 {
+    let swapped = area < 0;
+    if swapped {
         xs.swap(1, 2);
         ys.swap(1, 2);
         v.swap(1, 2);
     }
+    let keys = [v[0].key, v[1].key, v[2].key];
     let r = t.rect;
     let i0 = first_sample(xs[0].min(xs[1]).min(xs[2])).max(r.x0 as i64);
     let i1 = last_sample(xs[0].max(xs[1]).max(xs[2])).min(r.x1 as i64 - 1);
@@ -173,11 +207,30 @@ pub fn draw_triangle(v: &[ScreenVertex; 3], id: u32, cull_back: bool, t: &mut Ti
         dj[k] = dx * ONE;
     }
     let stride = r.width() as usize;
+    let inv_area = 1.0 / area.abs() as f32;
+    // What the shading pass needs of the weights: `(u·key, v·key)` for the triangle's own
+    // vertices 1 and 2 (it divides by the key, eight lanes at once). The screen weight of drawn
+    // vertex 1 is edge 2's function, of drawn vertex 2 edge 0's; set-up may have swapped them.
+    // A clipped piece gets NaN scales, so its pair is NaN ([`NO_BARY`]).
+    let scale = |k: usize| if exact { keys[k] * inv_area } else { f32::NAN };
+    let (eu, su, ev, sv) = if swapped {
+        (0, scale(2), 2, scale(1))
+    } else {
+        (2, scale(1), 0, scale(2))
+    };
+    let win = Winner {
+        id,
+        eu,
+        ev,
+        bu: biases[eu],
+        bv: biases[ev],
+        su,
+        sv,
+    };
     if (i1 - i0 + 1) * (j1 - j0 + 1) <= SMALL_BOX {
         // Small triangles (most of a dense mesh) cover at most a few samples: test each one
         // directly, and weigh the keys by the edge functions (the barycentric coordinates
         // times the area) only where a sample is covered, skipping the depth-plane set-up.
-        let inv_area = 1.0 / area.abs() as f32;
         for j in j0..=j1 {
             let row = (j - r.y0 as i64) as usize * stride;
             for i in i0..=i1 {
@@ -186,50 +239,86 @@ pub fn draw_triangle(v: &[ScreenVertex; 3], id: u32, cull_back: bool, t: &mut Ti
                 if (e[0] | e[1] | e[2]) < 0 {
                     continue;
                 }
-                // Edge k's function (without the fill-rule bias) is the weight of the vertex
-                // opposite it, k + 2.
                 let w: [f32; 3] = std::array::from_fn(|k| (e[k] - biases[k]) as f32);
-                let key = (w[1] * v[0].key + w[2] * v[1].key + w[0] * v[2].key) * inv_area;
+                let key = (w[1] * keys[0] + w[2] * keys[1] + w[0] * keys[2]) * inv_area;
                 let idx = row + (i - r.x0 as i64) as usize;
-                if key > t.depth[idx] {
-                    t.depth[idx] = key;
-                    if let Some(slot) = t.ids.get_mut(idx) {
-                        *slot = id;
-                    }
-                }
+                win.put::<IDS>(t, idx, key, &e);
             }
         }
         return;
     }
     let plane = DepthPlane::new(&v, &xs, &ys, area.abs(), i0, j0);
+    let last = i1 - i0;
     for j in j0..=j1 {
-        let mut e = e_row;
         let row = (j - r.y0 as i64) as usize * stride;
         let kj = plane.base + (j - j0) as f32 * plane.dj;
-        // The inside samples of a row are one run (the triangle is convex): once a run has
-        // started, the first outside sample ends the row.
-        let mut started = false;
-        for i in i0..=i1 {
-            if (e[0] | e[1] | e[2]) >= 0 {
-                started = true;
-                let key = kj + (i - i0) as f32 * plane.di;
-                let idx = row + (i - r.x0 as i64) as usize;
-                if key > t.depth[idx] {
-                    t.depth[idx] = key;
-                    if let Some(slot) = t.ids.get_mut(idx) {
-                        *slot = id;
-                    }
-                }
-            } else if started {
-                break;
+        // The inside samples of a row are one run (the triangle is convex): solve each edge
+        // for where it starts or stops being non-negative instead of testing every sample of
+        // the bounding box (thin triangles have boxes far larger than their runs).
+        if let Some((lo, hi)) = row_run(&e_row, &di, last) {
+            for s in lo..=hi {
+                let e: [i64; 3] = std::array::from_fn(|k| e_row[k] + s * di[k]);
+                let key = kj + s as f32 * plane.di;
+                let idx = row + (i0 + s - r.x0 as i64) as usize;
+                win.put::<IDS>(t, idx, key, &e);
             }
-            e[0] += di[0];
-            e[1] += di[1];
-            e[2] += di[2];
         }
         e_row[0] += dj[0];
         e_row[1] += dj[1];
         e_row[2] += dj[2];
+    }
+}
+
+/// The run `[lo, hi]` of steps `s` in `0..=last` where every edge function
+/// `e_row[k] + s·di[k]` is non-negative, or `None` when no step is.
+#[inline(always)]
+fn row_run(e_row: &[i64; 3], di: &[i64; 3], last: i64) -> Option<(i64, i64)> {
+    let (mut lo, mut hi) = (0i64, last);
+    for k in 0..3 {
+        let (e, d) = (e_row[k], di[k]);
+        if d > 0 {
+            // Rising edge: inside from the first s with e + s·d ≥ 0, ⌈−e/d⌉.
+            if e < 0 {
+                lo = lo.max((-e + d - 1) / d);
+            }
+        } else if e < 0 {
+            // Falling or constant edge already negative: it never rises again.
+            return None;
+        } else if d < 0 {
+            // Falling edge: inside up to the last s with e + s·d ≥ 0, ⌊e/−d⌋.
+            hi = hi.min(e / -d);
+        }
+    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// What a sample a triangle wins gets besides its key: the id and the barycentric pair, made
+/// from the edge functions `eu`, `ev` (less their fill-rule biases) and the scales `su`, `sv`.
+struct Winner {
+    id: u32,
+    eu: usize,
+    ev: usize,
+    bu: i64,
+    bv: i64,
+    su: f32,
+    sv: f32,
+}
+
+impl Winner {
+    /// The depth test and the writes of one sample (inlined: it runs per covered sample).
+    #[inline(always)]
+    fn put<const IDS: bool>(&self, t: &mut TileTarget, idx: usize, key: f32, e: &[i64; 3]) {
+        // (A NaN key fails the test, as it must.)
+        if key > t.depth[idx] {
+            t.depth[idx] = key;
+            if IDS {
+                t.ids[idx] = self.id;
+                t.bary[idx] = [
+                    (e[self.eu] - self.bu) as f32 * self.su,
+                    (e[self.ev] - self.bv) as f32 * self.sv,
+                ];
+            }
+        }
     }
 }
 
@@ -273,5 +362,29 @@ impl DepthPlane {
             di: kx,
             dj: ky,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Edges `−5 + 2s` (rising), `9 − 3s` (falling), `1` (constant) over `s ∈ 0..=10`: the
+    /// first is ≥ 0 from s = ⌈5/2⌉ = 3, the second up to s = ⌊9/3⌋ = 3, so the run is 3..=3.
+    #[test]
+    fn run_is_where_every_edge_is_non_negative() {
+        assert_eq!(row_run(&[-5, 9, 1], &[2, -3, 0], 10), Some((3, 3)));
+    }
+
+    /// A constant negative edge leaves the row empty.
+    #[test]
+    fn negative_constant_edge_empties_the_row() {
+        assert_eq!(row_run(&[0, 9, -1], &[2, -3, 0], 10), None);
+    }
+
+    /// A rising edge that turns non-negative only past the box clips the run away.
+    #[test]
+    fn run_past_the_box_is_empty() {
+        assert_eq!(row_run(&[-50, 0, 0], &[2, 0, 0], 10), None);
     }
 }

@@ -12,9 +12,9 @@ use crate::analytic::Analytic;
 use crate::clip::ClipPlanes;
 use crate::geometry::{Geometry, CLIPPED};
 use crate::gouraud::vertex_colors;
-use crate::raster::{draw_triangle, TileTarget};
+use crate::raster::{draw_triangle, TileTarget, NO_BARY};
 use crate::scene_data::{Primitive, SceneData};
-use crate::shading::{resolve, shade_tile, ShadeContext};
+use crate::shading::{resolve, shade_tile, ShadeContext, Visible};
 use crate::shadow::ShadowMaps;
 use crate::simd::Level;
 use crate::tiles::TileGrid;
@@ -29,6 +29,7 @@ use std::sync::{Arc, Mutex};
 struct Scratch {
     depth: Vec<f32>,
     ids: Vec<u32>,
+    bary: Vec<[f32; 2]>,
     colors: Vec<Vec3>,
     row: Vec<Vec3>,
 }
@@ -38,6 +39,8 @@ pub struct Rasterizer {
     data: SceneData,
     level: Level,
     geometry: Geometry,
+    /// The view `geometry` was built for; `None` once the scene's geometry changed.
+    geometry_for: Option<GeometryKey>,
     analytic: Analytic,
     gouraud: Vec<Vec3>,
     shadows: Option<ShadowMaps>,
@@ -63,6 +66,7 @@ impl Rasterizer {
             data,
             level: Level::detect(),
             geometry: Geometry::default(),
+            geometry_for: None,
             analytic: Analytic::default(),
             gouraud: Vec::new(),
             shadows: None,
@@ -73,11 +77,41 @@ impl Rasterizer {
         Ok(r)
     }
 
-    /// Replaces the scene (e.g. a viewer moved a light) keeping buffers.
+    /// Replaces the scene (e.g. a viewer moved a light) keeping buffers. Where only lights,
+    /// materials, settings or the camera changed (the objects are equal), the prepared
+    /// geometry is kept and only the material tables are rebuilt.
     pub fn set_scene(&mut self, scene: Arc<Scene>) -> Result<(), RenderError> {
-        self.data = SceneData::new(scene)?;
+        if !self.data.update_materials(&scene) {
+            self.data = SceneData::new(scene)?;
+            self.geometry_for = None;
+        }
         self.shadows = None;
         Ok(())
+    }
+}
+
+/// What the geometry stage's output depends on besides the objects: the camera transform
+/// and the sample grid (the tiles follow from it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct GeometryKey {
+    clip_from_world: glam::Mat4,
+    eye: Vec3,
+    grid_w: u32,
+    grid_h: u32,
+    samples: (u32, u32),
+    znear: f32,
+}
+
+impl GeometryKey {
+    fn of(view: &View) -> GeometryKey {
+        GeometryKey {
+            clip_from_world: view.clip_from_world,
+            eye: view.rays.eye,
+            grid_w: view.grid_w,
+            grid_h: view.grid_h,
+            samples: (view.grid.a, view.grid.b),
+            znear: view.znear,
+        }
     }
 }
 
@@ -129,7 +163,13 @@ impl Renderer for Rasterizer {
         let tiles = TileGrid::new(view.grid_w, view.grid_h, grid);
         target.resize(s.width, s.height);
         let planes = ClipPlanes::new(view.znear, view.grid_w, view.grid_h);
-        self.geometry.run(&self.data, &view, &planes, &tiles);
+        // The geometry stage depends only on the objects and the view: a frame that sees the
+        // same (a benchmark, a viewer changing lights) reuses the last one's.
+        let key = GeometryKey::of(&view);
+        if self.geometry_for != Some(key) {
+            self.geometry.run(&self.data, &view, &planes, &tiles);
+            self.geometry_for = Some(key);
+        }
         self.analytic.setup(&self.data, &view, &tiles);
         if scene.shadows(false) && self.shadows.is_none() {
             self.shadows = Some(ShadowMaps::build(&self.data));
@@ -156,6 +196,12 @@ impl Renderer for Rasterizer {
             view: &view,
             gouraud: &self.gouraud,
             shadows,
+            terms: s.terms,
+            background: if s.terms.emission {
+                s.background
+            } else {
+                Vec3::ZERO
+            },
         };
         let writer = ImageWriter {
             ptr: target.pixels.as_mut_ptr(),
@@ -173,6 +219,8 @@ impl Renderer for Rasterizer {
             sc.depth.resize(tile_samples, 0.0);
             sc.ids.clear();
             sc.ids.resize(tile_samples, 0);
+            // Read only where a triangle wrote them: no clearing needed.
+            sc.bary.resize(tile_samples, NO_BARY);
             sc.colors.resize(tile_samples, Vec3::ZERO);
             let rect = tiles.rect(t);
             let n = (rect.width() * rect.height()) as usize;
@@ -180,10 +228,16 @@ impl Renderer for Rasterizer {
                 rect,
                 depth: &mut sc.depth[..n],
                 ids: &mut sc.ids[..n],
+                bary: &mut sc.bary[..n],
             };
             analytic.draw(&view, t, &mut target);
             draw_binned(&self.data, geometry, t, &mut target);
-            shade_tile(level, &ctx, rect, &sc.ids[..n], &mut sc.colors[..n]);
+            let visible = Visible {
+                ids: &sc.ids[..n],
+                keys: &sc.depth[..n],
+                bary: &sc.bary[..n],
+            };
+            shade_tile(level, &ctx, rect, &visible, &mut sc.colors[..n]);
             resolve(grid, rect, &sc.colors[..n], &mut sc.row, &mut |x, y, px| {
                 // SAFETY: tile `t` writes only its own pixels, and each tile runs once.
                 unsafe { writer.write_row(x, y, px) }
@@ -208,11 +262,11 @@ fn draw_binned(data: &SceneData, geometry: &Geometry, t: usize, target: &mut Til
             if e & CLIPPED != 0 {
                 let piece = &chunk.clipped[(e & !CLIPPED) as usize];
                 let id = data.id_of(Primitive::Triangle(piece.triangle));
-                draw_triangle(&piece.vertices, id, false, target);
+                draw_triangle(&piece.vertices, id, false, false, target);
             } else {
                 let [a, b, c] = data.triangles[e as usize];
                 let v = [verts[a as usize], verts[b as usize], verts[c as usize]];
-                draw_triangle(&v, data.id_of(Primitive::Triangle(e)), false, target);
+                draw_triangle(&v, data.id_of(Primitive::Triangle(e)), false, true, target);
             }
         }
     }

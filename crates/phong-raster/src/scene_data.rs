@@ -49,6 +49,17 @@ pub const MODE_FLAT: u32 = 1;
 /// … of a Gouraud (vertex colours) triangle.
 pub const MODE_GOURAUD: u32 = 2;
 
+/// What the shading pass reads of one triangle, in one place (one cache line at most, where
+/// the index, position and normal arrays would be five scattered loads).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TriShade {
+    /// Vertex normals 0, 1, 2; for a flat triangle `normals[0]` is its face normal
+    /// `(p1 − p0) × (p2 − p0)` (unnormalized, the formula the per-sample code used).
+    pub normals: [Vec3; 3],
+    /// [`SceneData::triangle_info`] of the triangle.
+    pub info: u32,
+}
+
 /// A vertex of a Gouraud mesh lit with one material: one colour per frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct GouraudSlot {
@@ -91,6 +102,8 @@ pub struct SceneData {
     /// Per triangle, everything the shading pass needs in one word: material index
     /// ([`INFO_MATERIAL_MASK`]), [`INFO_TWO_SIDED`], [`INFO_TEXTURED`] and the mode.
     pub triangle_info: Vec<u32>,
+    /// Per triangle, its normals and info together ([`TriShade`]).
+    pub tri_shade: Vec<TriShade>,
     /// The mesh of each triangle (index into `meshes`).
     pub triangle_meshes: Vec<u32>,
     /// Per mesh.
@@ -222,11 +235,12 @@ impl SceneData {
                 ShadingMode::Gouraud => MODE_GOURAUD,
             };
             let textured = m.has_uvs() && scene.materials[mat as usize].has_maps();
-            self.triangle_info.push(
-                mat | (mode << INFO_MODE_SHIFT)
-                    | if m.two_sided { INFO_TWO_SIDED } else { 0 }
-                    | if textured { INFO_TEXTURED } else { 0 },
-            );
+            let tri_info = mat
+                | (mode << INFO_MODE_SHIFT)
+                | if m.two_sided { INFO_TWO_SIDED } else { 0 }
+                | if textured { INFO_TEXTURED } else { 0 };
+            self.triangle_info.push(tri_info);
+            self.tri_shade.push(tri_shade(m, *tri, mode, tri_info));
             self.triangles.push(tri.map(|i| i + base32));
             self.triangle_materials.push(mat);
             self.triangle_meshes.push(mesh_index);
@@ -267,6 +281,26 @@ impl SceneData {
         Ok(())
     }
 
+    /// Takes `scene` in place of the current one where its objects are the same (only lights,
+    /// materials, camera or settings differ) and no material gains or loses texture maps: the
+    /// per-triangle data stays valid, only the material tables are rebuilt. False (nothing
+    /// changed) otherwise.
+    pub fn update_materials(&mut self, scene: &Arc<Scene>) -> bool {
+        let old = &self.scene;
+        let same_maps = scene.materials.len() == old.materials.len()
+            && scene
+                .materials
+                .iter()
+                .zip(&self.textured)
+                .all(|(m, &t)| m.has_maps() == t);
+        if !same_maps || scene.objects != old.objects {
+            return false;
+        }
+        self.shading_materials = scene.materials.iter().map(Material::untextured).collect();
+        self.scene = scene.clone();
+        true
+    }
+
     /// The number of triangles.
     pub fn triangle_count(&self) -> u32 {
         self.triangles.len() as u32
@@ -296,4 +330,17 @@ impl SceneData {
             i => Some(Primitive::Plane(i - 1 - t - s)),
         }
     }
+}
+
+/// The shading record of triangle `tri` (local vertex indices, checked) of mesh `m`.
+fn tri_shade(m: &phong_model::Mesh, tri: [u32; 3], mode: u32, info: u32) -> TriShade {
+    let normals = if mode == MODE_FLAT {
+        let [p0, p1, p2] = tri.map(|i| m.positions[i as usize]);
+        [(p1 - p0).cross(p2 - p0), Vec3::ZERO, Vec3::ZERO]
+    } else if m.has_normals() {
+        tri.map(|i| m.normals[i as usize])
+    } else {
+        [Vec3::ZERO; 3]
+    };
+    TriShade { normals, info }
 }

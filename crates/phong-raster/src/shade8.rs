@@ -16,7 +16,7 @@
 use crate::simd::math::pow0;
 use crate::simd::portable::Portable;
 use crate::simd::{LaneMask, Lanes, Level, LANES, V3};
-use phong_model::{Attenuation, Light, SpecularModel};
+use phong_model::{Attenuation, Light, SpecularModel, TermMask};
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// Eight shading points in structure-of-arrays form (arrays, for callers and tests that
@@ -149,6 +149,21 @@ pub fn shade8<V: Lanes>(
     model: SpecularModel,
     visible: &mut impl FnMut(usize, &V3<V>, &V3<V>, V::Mask) -> V,
 ) -> V3<V> {
+    shade8_masked(g, m, lights, model, &TermMask::ALL, visible)
+}
+
+/// [`shade8`] keeping only the terms of `mask` (the twin of [`phong_model::shade_masked`]):
+/// lights the mask drops are skipped (and `visible` is not asked for them), and only the kept
+/// terms are summed. With [`TermMask::ALL`] (a constant the compiler folds) it is `shade8`.
+#[inline(always)]
+pub fn shade8_masked<V: Lanes>(
+    g: &Geom8<V>,
+    m: &Mat8<V>,
+    lights: &[Light],
+    model: SpecularModel,
+    mask: &TermMask,
+    visible: &mut impl FnMut(usize, &V3<V>, &V3<V>, V::Mask) -> V,
+) -> V3<V> {
     let zero = V::splat(0.0);
     let black = V3::splat(glam::Vec3::ZERO);
     let (p, v) = (g.p, g.v);
@@ -165,6 +180,9 @@ pub fn shade8<V: Lanes>(
     let mut diffuse = black;
     let mut specular = black;
     for (j, light) in lights.iter().enumerate() {
+        if !mask.keeps_light(j) {
+            continue;
+        }
         let (l, factor) = match light {
             Light::Ambient(a) => {
                 ambient = ambient.add(V3::splat(a.color));
@@ -242,9 +260,25 @@ pub fn shade8<V: Lanes>(
             }
         }
     }
-    m.ke.add(m.ka.mul(ambient))
-        .add(m.kd.mul(diffuse))
-        .add(m.ks.mul(specular))
+    if mask.is_all() {
+        return m
+            .ke
+            .add(m.ka.mul(ambient))
+            .add(m.kd.mul(diffuse))
+            .add(m.ks.mul(specular));
+    }
+    // The kept terms in the same order of summation.
+    let mut c = if mask.emission { m.ke } else { black };
+    if mask.ambient {
+        c = c.add(m.ka.mul(ambient));
+    }
+    if mask.diffuse {
+        c = c.add(m.kd.mul(diffuse));
+    }
+    if mask.specular {
+        c = c.add(m.ks.mul(specular));
+    }
+    c
 }
 
 /// [`shade8`] on the best lanes this CPU has (AVX2+FMA, else portable), as arrays of the

@@ -1,21 +1,23 @@
-//! The shading pass of a tile: every sample's surface is rebuilt from its primitive id
-//! ([`crate::surface`]), eight samples of a row at a time are lit by [`crate::shade8`] (so each
-//! visible sample is shaded exactly once, however much overdraw the visibility pass had), and
-//! the tile's pixels are resolved from their samples.
+//! The shading pass of a tile: every sample's surface is rebuilt from what the visibility
+//! pass left there ([`crate::surface8`]: primitive id, depth key, barycentric weights), eight
+//! samples of a row at a time are lit by [`crate::shade8`] (so each visible sample is shaded
+//! exactly once, however much overdraw the visibility pass had), and the tile's pixels are
+//! resolved from their samples.
 //!
 //! The lighting runs on AVX2+FMA when the CPU has them ([`Level::Avx2`]) and on the portable
 //! lanes otherwise; the rasterizer picks the level once, when it is created.
 
 use crate::aa::SampleGrid;
 use crate::scene_data::{SceneData, NO_PRIMITIVE};
-use crate::shade8::shade8;
+use crate::shade8::{shade8, shade8_masked};
 use crate::shadow::ShadowMaps;
 use crate::simd::portable::Portable;
 use crate::simd::{Lanes, Level, LANES, V3};
-use crate::surface8::surfaces8;
+use crate::surface8::{surfaces8, Hits};
 use crate::tiles::TileRect;
 use crate::view::View;
 use glam::Vec3;
+use phong_model::TermMask;
 
 /// What every tile of a frame shades with.
 pub struct ShadeContext<'a> {
@@ -27,21 +29,41 @@ pub struct ShadeContext<'a> {
     pub gouraud: &'a [Vec3],
     /// Shadow maps, when shadows are on.
     pub shadows: Option<&'a ShadowMaps>,
+    /// The terms kept (`scene.settings.terms`).
+    pub terms: TermMask,
+    /// What a sample that shows nothing gets: the background, or black where the mask drops
+    /// emission (which owns the background).
+    pub background: Vec3,
 }
 
-/// Shades the samples of `rect` whose primitive ids are `ids` into `out` (both row-major over
-/// the rectangle).
-pub fn shade_tile(level: Level, ctx: &ShadeContext, rect: TileRect, ids: &[u32], out: &mut [Vec3]) {
+/// What the visibility pass left in a tile, row-major over its rectangle.
+pub struct Visible<'a> {
+    /// The primitive id of each sample.
+    pub ids: &'a [u32],
+    /// The depth key (`1/z`) of each sample.
+    pub keys: &'a [f32],
+    /// The barycentric weights of each sample's triangle ([`crate::raster::TileTarget::bary`]).
+    pub bary: &'a [[f32; 2]],
+}
+
+/// Shades the samples of `rect` that `vis` describes into `out` (row-major over the rectangle).
+pub fn shade_tile(
+    level: Level,
+    ctx: &ShadeContext,
+    rect: TileRect,
+    vis: &Visible,
+    out: &mut [Vec3],
+) {
     // `Level` is public, so a caller could ask for AVX2 on a CPU without it: check again (the
     // detection is cached, this costs a load per tile).
     #[cfg(target_arch = "x86_64")]
     if level == Level::Avx2 && Level::detect() == Level::Avx2 {
         // SAFETY: AVX2 and FMA were just detected.
-        unsafe { shade_tile_avx2(ctx, rect, ids, out) };
+        unsafe { shade_tile_avx2(ctx, rect, vis, out) };
         return;
     }
     let _ = level;
-    shade_tile_lanes::<Portable>(ctx, rect, ids, out)
+    shade_tile_lanes::<Portable>(ctx, rect, vis, out)
 }
 
 /// [`shade_tile_lanes`] compiled for AVX2+FMA.
@@ -50,12 +72,12 @@ pub fn shade_tile(level: Level, ctx: &ShadeContext, rect: TileRect, ids: &[u32],
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn shade_tile_avx2(ctx: &ShadeContext, rect: TileRect, ids: &[u32], out: &mut [Vec3]) {
-    shade_tile_lanes::<crate::simd::avx2::Avx>(ctx, rect, ids, out)
+unsafe fn shade_tile_avx2(ctx: &ShadeContext, rect: TileRect, vis: &Visible, out: &mut [Vec3]) {
+    shade_tile_lanes::<crate::simd::avx2::Avx>(ctx, rect, vis, out)
 }
 
 #[inline(always)]
-fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, ids: &[u32], out: &mut [Vec3]) {
+fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, vis: &Visible, out: &mut [Vec3]) {
     let scene = &ctx.data.scene;
     let w = rect.width() as usize;
     for j in 0..rect.height() as usize {
@@ -64,25 +86,53 @@ fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, ids: &[u32], o
             let n = (w - i).min(LANES);
             let base = j * w + i;
             let row = &mut out[base..base + n];
-            let lane_ids = &ids[base..base + n];
+            let lane_ids = &vis.ids[base..base + n];
             if lane_ids.iter().all(|&id| id == NO_PRIMITIVE) {
-                row.fill(scene.settings.background);
+                row.fill(ctx.background);
                 i += LANES;
                 continue;
             }
             let (sx, sy) = (rect.x0 + i as u32, rect.y0 + j as u32);
-            let s = surfaces8::<V>(ctx.data, ctx.view, ctx.gouraud, lane_ids, sx, sy);
+            let hits = Hits {
+                ids: lane_ids,
+                keys: &vis.keys[base..base + n],
+                bary: &vis.bary[base..base + n],
+            };
+            let s = surfaces8::<V>(
+                ctx.data,
+                ctx.view,
+                ctx.gouraud,
+                &hits,
+                sx,
+                sy,
+                ctx.background,
+            );
             if s.lit.iter().any(|&b| b) {
                 let (lights, model) = (&scene.lights, scene.settings.specular);
-                // Two instantiations: without shadows `V_j = 1` is a constant the compiler
-                // folds away.
-                let c = match ctx.shadows {
-                    None => shade8::<V>(&s.geom, &s.mat, lights, model, &mut |_, _, _, _| {
-                        V::splat(1.0)
-                    }),
-                    Some(sh) => shade8::<V>(&s.geom, &s.mat, lights, model, &mut |j, nrm, l, m| {
-                        sh.visibility_lanes::<V>(j, &s.geom, nrm, l, m)
-                    }),
+                // Three instantiations: without shadows `V_j = 1` is a constant the compiler
+                // folds away, and the whole model (the common case) folds the mask away.
+                let c = match (ctx.shadows, ctx.terms.is_all()) {
+                    (None, true) => {
+                        shade8::<V>(&s.geom, &s.mat, lights, model, &mut |_, _, _, _| {
+                            V::splat(1.0)
+                        })
+                    }
+                    (None, false) => shade8_masked::<V>(
+                        &s.geom,
+                        &s.mat,
+                        lights,
+                        model,
+                        &ctx.terms,
+                        &mut |_, _, _, _| V::splat(1.0),
+                    ),
+                    (Some(sh), _) => shade8_masked::<V>(
+                        &s.geom,
+                        &s.mat,
+                        lights,
+                        model,
+                        &ctx.terms,
+                        &mut |j, nrm, l, m| sh.visibility_lanes::<V>(j, &s.geom, nrm, l, m),
+                    ),
                 };
                 let (r, g, b) = (c.x.to_array(), c.y.to_array(), c.z.to_array());
                 for lane in 0..n {

@@ -27,8 +27,9 @@ fn coverage(tris: &[[ScreenVertex; 3]]) -> Vec<u32> {
             rect,
             depth: &mut depth,
             ids: &mut ids,
+            bary: &mut vec![[0.0; 2]; (N * N) as usize],
         };
-        draw_triangle(t, k as u32 + 1, false, &mut target);
+        draw_triangle(t, k as u32 + 1, false, true, &mut target);
         for (c, id) in counts.iter_mut().zip(&ids) {
             *c += (*id != 0) as u32;
         }
@@ -96,8 +97,9 @@ fn back_faces_are_culled_on_request() {
             rect,
             depth: &mut depth,
             ids: &mut ids,
+            bary: &mut vec![[0.0; 2]; (N * N) as usize],
         };
-        draw_triangle(t, 1, cull, &mut target);
+        draw_triangle(t, 1, cull, true, &mut target);
         ids.iter().filter(|&&i| i == 1).count()
     };
     assert_eq!(drawn(true, &back), 0);
@@ -128,8 +130,9 @@ fn depth_is_the_plane_through_the_corners() {
         rect,
         depth: &mut depth,
         ids: &mut ids,
+        bary: &mut vec![[0.0; 2]; (N * N) as usize],
     };
-    draw_triangle(&t, 1, false, &mut target);
+    draw_triangle(&t, 1, false, true, &mut target);
     assert!(
         (depth[(3 * N + 2) as usize] - 2.0).abs() < 1e-6,
         "{}",
@@ -157,9 +160,10 @@ fn nearer_wins_in_either_order() {
             rect,
             depth: &mut depth,
             ids: &mut ids,
+            bary: &mut vec![[0.0; 2]; (N * N) as usize],
         };
         for (t, id) in order {
-            draw_triangle(&t, id, false, &mut target);
+            draw_triangle(&t, id, false, true, &mut target);
         }
         assert_eq!(ids[(3 * N + 3) as usize], 1);
     }
@@ -215,7 +219,8 @@ fn small_triangle_depth_is_barycentric() {
         rect,
         depth: &mut depth,
         ids: &mut ids,
+        bary: &mut vec![[0.0; 2]; (N * N) as usize],
     };
-    draw_triangle(&t, 1, false, &mut target);
+    draw_triangle(&t, 1, false, true, &mut target);
     assert!((depth[1] - 1.5).abs() < 1e-6, "{}", depth[1]);
 }

@@ -72,6 +72,46 @@ fn set_scene_matches_fresh_rasterizer() {
     assert_ne!(moved, before);
 }
 
+/// After a frame, `set_scene` with the camera moved and a material recoloured (the objects
+/// unchanged, so the prepared geometry is kept but must not be reused for the new view)
+/// renders what a new rasterizer renders.
+#[test]
+fn set_scene_with_moved_camera_matches_fresh_rasterizer() {
+    let mut scene = common::spheres_scene(120, 90);
+    let mut r = Rasterizer::new(Arc::new(scene.clone())).unwrap();
+    let before = r.render(&NoProgress).unwrap();
+    scene.camera.eye += Vec3::new(0.7, 0.3, -0.5);
+    scene.materials[4].diffuse = Vec3::new(0.1, 0.2, 0.9);
+    let scene = Arc::new(scene);
+    r.set_scene(scene.clone()).unwrap();
+    let moved = r.render(&NoProgress).unwrap();
+    let fresh = Rasterizer::new(scene).unwrap().render(&NoProgress).unwrap();
+    assert_eq!(moved, fresh);
+    assert_ne!(moved, before);
+}
+
+/// `set_scene` with a mesh moved (the objects differ) rebuilds the geometry: the frame equals
+/// a new rasterizer's.
+#[test]
+fn set_scene_with_moved_mesh_matches_fresh_rasterizer() {
+    let mut scene = common::spheres_scene(120, 90);
+    let mut r = Rasterizer::new(Arc::new(scene.clone())).unwrap();
+    let before = r.render(&NoProgress).unwrap();
+    for o in &mut scene.objects {
+        if let phong_model::Object::Mesh(m) = o {
+            let mut mesh = (**m).clone();
+            mesh.positions.iter_mut().for_each(|p| p.x += 0.4);
+            *m = Arc::new(mesh);
+        }
+    }
+    let scene = Arc::new(scene);
+    r.set_scene(scene.clone()).unwrap();
+    let moved = r.render(&NoProgress).unwrap();
+    let fresh = Rasterizer::new(scene).unwrap().render(&NoProgress).unwrap();
+    assert_eq!(moved, fresh);
+    assert_ne!(moved, before);
+}
+
 /// 2×2 supersampling of a W×H image is the 2×2 box filter of the 2W×2H image rendered with one
 /// sample: the sample positions (i + ½)/2 of the grid are the big image's pixel centres. Ray
 /// directions are computed through different roundings, so values agree to 1e-4, not bits.

@@ -45,6 +45,7 @@ fn tilted_triangle(mode: ShadingMode, two_sided: bool) -> Mesh {
         triangle_materials: vec![0],
         shading: mode,
         two_sided,
+        ..Default::default()
     }
 }
 

@@ -3,14 +3,18 @@
 //!
 //! - a point or spot light inside a sphere, or enclosed by a mesh (it lights only the
 //!   inside; not checked for a model's own light rig, whose lamp sits inside a room on purpose);
-//! - attenuation that explodes near a surface: `a ≈ 0` with `b` or `c` > 0, so that at the
-//!   nearest object's distance `att = 1/(a + b·d + c·d²)` is over 100;
+//! - attenuation that explodes near a surface: a small `a` (below 1/100) with `b` or `c` > 0,
+//!   so that at the nearest object's distance `att = 1/(a + b·d + c·d²)` is over 100;
 //! - a material with `diffuse + specular > 1` in a channel (it sends out more light than it
 //!   receives);
-//! - a scene with no lights, or no objects.
+//! - a scene with no lights, or no objects;
+//! - the traps of the model (`traps`): a shininess below 1, a spot exponent that hides the
+//!   cone's edge, a light behind a plane the camera sees (the `n·l` gate).
 //!
 //! Each warning names its place (`file:line:col: table key` where the scene file is at hand)
 //! and says what to change.
+
+mod traps;
 
 use crate::errors::{place, Warning};
 use crate::locate::{describe, keys, path_in, KeyPath, Source};
@@ -18,8 +22,6 @@ use crate::Loaded;
 use glam::Vec3;
 use phong_model::{Light, Material, Object, Scene};
 
-/// `a` below this counts as zero for the attenuation check.
-const CONSTANT_EPSILON: f32 = 1e-6;
 /// Attenuation factors above this at the nearest surface are reported.
 const ATTENUATION_WARN: f32 = 100.0;
 /// `kd + ks` may exceed 1 by this much (rounding in the file) before it is reported.
@@ -59,6 +61,7 @@ pub fn warnings(loaded: &Loaded) -> Vec<Warning> {
         lights_inside(scene, &places, &mut out);
     }
     exploding_attenuation(scene, &places, &mut out);
+    traps::check(scene, &places, &mut out);
     for m in &scene.materials {
         energy(m, &places, &mut out);
     }
@@ -161,7 +164,7 @@ fn lights_inside(scene: &Scene, places: &Places<'_>, out: &mut Vec<Warning>) {
     }
 }
 
-/// A light whose attenuation has no constant term and blows up near the nearest surface.
+/// A light whose attenuation has a small constant term and blows up near the nearest surface.
 fn exploding_attenuation(scene: &Scene, places: &Places<'_>, out: &mut Vec<Warning>) {
     for (j, light) in scene.lights.iter().enumerate() {
         let (p, att) = match light {
@@ -170,7 +173,8 @@ fn exploding_attenuation(scene: &Scene, places: &Places<'_>, out: &mut Vec<Warni
             _ => continue,
         };
         let [a, b, c] = att.coefficients;
-        if a >= CONSTANT_EPSILON || (b <= 0.0 && c <= 0.0) {
+        // With a ≥ 1/ATTENUATION_WARN the factor 1/(a + …) cannot exceed ATTENUATION_WARN.
+        if a * ATTENUATION_WARN >= 1.0 || (b <= 0.0 && c <= 0.0) {
             continue;
         }
         let nearest = scene
@@ -187,7 +191,8 @@ fn exploding_attenuation(scene: &Scene, places: &Places<'_>, out: &mut Vec<Warni
                 places.at(&path_in("light", j, "attenuation")),
                 format!(
                     "attenuation [{a}, {b}, {c}] gives att = {factor:.3e} at the nearest surface \
-                     ({nearest} away), which blows out; add a constant term, e.g. \
+                     ({nearest} away), which blows out (1/(a + b·d + c·d²) tends to 1/a as \
+                     d → 0, huge for a small a); add a constant term, e.g. \
                      attenuation = [1, {b}, {c}]"
                 ),
             ));

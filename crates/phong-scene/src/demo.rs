@@ -226,6 +226,7 @@ fn torus(major: f32, minor: f32, segments: u32, sides: u32, material: u32) -> Me
         positions,
         normals,
         uvs: Vec::new(),
+        tangents: Vec::new(),
         triangles,
         triangle_materials,
         shading: ShadingMode::Phong,

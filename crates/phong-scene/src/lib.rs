@@ -1,8 +1,9 @@
 //! phong's scene files (TOML) and model loaders (OBJ+MTL), resolved into a
 //! [`phong_model::Scene`] that every back end renders.
 //!
-//! - [`load`] reads a `.toml` scene or an `.obj` model (then a camera frames it and a default
-//!   light rig lights it, see [`rig`]); [`load_str`] reads TOML text.
+//! - [`load`] reads a `.toml` scene, an `.obj` model (then a camera frames it and a default
+//!   light rig lights it, see [`rig`]) or a `.gltf`/`.glb` (its own camera and lights where it
+//!   has them, see `docs/gltf.md`); [`load_str`] reads TOML text.
 //! - [`demo_scene`] is the built-in demo: every light type and material kind, no files needed.
 //! - [`warnings`] and [`summary`] are what `phong check` prints.
 //!
@@ -26,6 +27,7 @@ mod demo;
 mod deser;
 mod errors;
 mod format;
+mod gltf;
 mod lights;
 mod locate;
 mod mtl;
@@ -34,6 +36,7 @@ mod obj_text;
 mod objects;
 mod resolve;
 pub mod rig;
+pub mod save;
 mod summary;
 mod texture;
 mod transform;
@@ -43,17 +46,27 @@ mod values;
 pub use check::warnings;
 pub use demo::demo_scene;
 pub use errors::{Location, SceneError, Warning};
+pub use save::{save, Origin, SaveError};
 pub use summary::{summary, Summary};
 
-use obj::{load_obj, ObjError, ObjOptions};
-use phong_model::{Limits, Scene};
+use obj::{load_obj, ObjError, ObjOptions, NO_MATERIAL};
+use phong_model::{AmbientLight, Camera, Light, Limits, Material, Mesh, Object, Scene};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
-/// How to load: the limits that refuse absurd work up front.
+pub use gltf::{
+    shininess as gltf_shininess, specular as gltf_specular, DIELECTRIC_F0, INVERSE_SQUARE,
+    LUMENS_PER_WATT, MAX_SHININESS, MAX_TEXTURE_SIDE, MIN_SHININESS,
+};
+
+/// How to load: the limits that refuse absurd work up front, and which glTF camera to use.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct LoadOptions {
     /// Resolution, samples and triangle limits, checked while loading.
     pub limits: Limits,
+    /// For a `.gltf`/`.glb` given as the scene: the index into its `cameras` to view from
+    /// (`None`: the first camera a node places, else the model is framed).
+    pub camera: Option<usize>,
 }
 
 /// A loaded scene with its load-time warnings.
@@ -88,6 +101,7 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded, SceneError> {
             load_str(text.strip_prefix(BOM).unwrap_or(text), path, options)
         }
         "obj" => load_model(path, &shown, options),
+        "gltf" | "glb" => load_gltf_scene(path, &shown, options),
         "" => Err(SceneError::Unsupported {
             file: shown,
             found: "(no extension)".into(),
@@ -144,19 +158,7 @@ fn load_model(path: &Path, shown: &str, options: &LoadOptions) -> Result<Loaded,
         triangles_before: 0,
         materials: true,
     };
-    let model = load_obj(path, &obj_options, &mut textures).map_err(|e| match e {
-        ObjError::Io(cause) => SceneError::Io {
-            file: shown.to_owned(),
-            cause,
-        },
-        ObjError::Limit(source) => SceneError::Limit {
-            location: Location::file(shown),
-            context: String::new(),
-            key: String::new(),
-            limit: Box::new(source),
-        },
-        ObjError::Broken(location, message) => SceneError::Model { location, message },
-    })?;
+    let model = load_obj(path, &obj_options, &mut textures).map_err(|e| model_error(shown, e))?;
     let scene = rig::model_scene(model.mesh, model.materials);
     options
         .limits
@@ -172,4 +174,135 @@ fn load_model(path: &Path, shown: &str, options: &LoadOptions) -> Result<Loaded,
         warnings: model.warnings,
         path: Some(path.to_path_buf()),
     })
+}
+
+/// A model loader's error as a [`SceneError`] naming `shown`.
+fn model_error(shown: &str, e: ObjError) -> SceneError {
+    match e {
+        ObjError::Io(cause) => SceneError::Io {
+            file: shown.to_owned(),
+            cause,
+        },
+        ObjError::Limit(source) => SceneError::Limit {
+            location: Location::file(shown),
+            context: String::new(),
+            key: String::new(),
+            limit: Box::new(source),
+        },
+        ObjError::Broken(location, message) => SceneError::Model { location, message },
+    }
+}
+
+/// A `.gltf`/`.glb` given instead of a scene: its camera (else the [`rig`]'s framing), its
+/// lights plus the rig's ambient (else the whole rig), default render settings with the
+/// camera's aspect ratio.
+fn load_gltf_scene(path: &Path, shown: &str, options: &LoadOptions) -> Result<Loaded, SceneError> {
+    let gltf_options = gltf::GltfOptions {
+        display: shown,
+        limits: &options.limits,
+        triangles_before: 0,
+        materials: true,
+        camera: options.camera,
+        split_sides: true,
+    };
+    let model = gltf::load_gltf(path, &gltf_options).map_err(|e| model_error(shown, e))?;
+    let mut materials = model.materials;
+    let mut meshes = model.meshes;
+    if meshes
+        .iter()
+        .any(|m| m.triangle_materials.contains(&NO_MATERIAL))
+    {
+        let default = materials.len() as u32;
+        materials.push(Material::default());
+        for m in &mut meshes {
+            for t in &mut m.triangle_materials {
+                if *t == NO_MATERIAL {
+                    *t = default;
+                }
+            }
+        }
+    }
+    if materials.is_empty() {
+        materials.push(Material::default());
+    }
+    // All geometry as one mesh, for the rig's framing and lamp search.
+    let mut all = Mesh::default();
+    for m in &meshes {
+        let base = all.positions.len() as u32;
+        all.positions.extend(&m.positions);
+        all.triangles
+            .extend(m.triangles.iter().map(|t| t.map(|i| i + base)));
+        all.triangle_materials.extend(&m.triangle_materials);
+    }
+    let bounds = all
+        .positions
+        .iter()
+        .fold(None, |b: Option<(glam::Vec3, glam::Vec3)>, p| {
+            Some(b.map_or((*p, *p), |(lo, hi)| (lo.min(*p), hi.max(*p))))
+        });
+    let mut settings = phong_model::RenderSettings::default();
+    let camera = match model.camera {
+        Some((camera, aspect)) => {
+            if let Some(a) = aspect {
+                settings.height = ((settings.width as f32 / a).round() as u32).max(1);
+            }
+            camera
+        }
+        None => bounds.map_or(Camera::default(), |(lo, hi)| {
+            facing_the_light(rig::frame(lo, hi), &model.lights)
+        }),
+    };
+    let lights = if !model.lights.is_empty() || bounds.is_none() {
+        let ambient = Light::Ambient(AmbientLight {
+            color: glam::Vec3::splat(rig::AMBIENT),
+        });
+        std::iter::once(ambient).chain(model.lights).collect()
+    } else {
+        // The key and fill of the rig: a glTF's emissive materials are small lamps and
+        // panels, not the light of the scene as the Cornell box's ceiling lamp is.
+        let dark: Vec<Material> = materials
+            .iter()
+            .map(|m| Material {
+                emission: glam::Vec3::ZERO,
+                ..m.clone()
+            })
+            .collect();
+        rig::lights(&all, &dark)
+    };
+    let scene = Scene {
+        camera,
+        settings,
+        lights,
+        materials,
+        objects: meshes
+            .into_iter()
+            .map(|m| Object::Mesh(Arc::new(m)))
+            .collect(),
+    };
+    options
+        .limits
+        .check_scene(&scene)
+        .map_err(|source| model_error(shown, ObjError::Limit(source)))?;
+    Ok(Loaded {
+        scene,
+        warnings: model.warnings,
+        path: Some(path.to_path_buf()),
+    })
+}
+
+/// The rig's framing camera (on +z, glTF's front), moved to −z where the file's first light
+/// shines from behind the model, so that the lit side is the one shown.
+fn facing_the_light(camera: Camera, lights: &[Light]) -> Camera {
+    let behind = match lights.first() {
+        Some(Light::Point(p)) => p.position.z < camera.target.z,
+        Some(Light::Spot(s)) => s.position.z < camera.target.z,
+        Some(Light::Directional(d)) => d.direction.z > 0.0,
+        _ => false,
+    };
+    if !behind {
+        return camera;
+    }
+    let mut eye = camera.eye;
+    eye.z = 2.0 * camera.target.z - eye.z;
+    Camera { eye, ..camera }
 }

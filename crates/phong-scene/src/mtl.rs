@@ -13,6 +13,7 @@
 //! | `illum` 3–7 | reflect = Ks | 0 |
 //! | `map_Kd`, `map_Ks`, `map_Ka` | colour maps, sRGB-decoded | – |
 //! | `map_Ns` | shininess map, linear | – |
+//! | `norm`, `bump`/`map_Bump` | normal map (tangent space, linear; a grey `bump` image is a height map and is turned into one, see [`as_normal_map`]) | – |
 //!
 //! Cleaning keeps the line count and drops what `tobj` would choke on (it panics on `Kd 0.5`):
 //! a one-number colour becomes a grey, `spectral` colours and unparsable values are dropped with
@@ -26,8 +27,9 @@ use crate::obj_text::{content, number, physical_lines};
 use crate::texture::{Encoding, TextureCache};
 use glam::Vec3;
 use phong_model::material::{DEFAULT_DIFFUSE, DEFAULT_IOR, DEFAULT_SHININESS};
-use phong_model::Material;
+use phong_model::{Material, NormalMap, Texture, DEFAULT_NORMAL_SCALE};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The cleaned text, the `newmtl` lines, and notes for warnings.
 #[derive(Debug, Default)]
@@ -264,7 +266,7 @@ pub(crate) fn to_material(
             )
         })
     };
-    let material = Material {
+    let mut material = Material {
         name: m.name.clone(),
         ambient: color(m.ambient).unwrap_or(diffuse),
         diffuse,
@@ -278,14 +280,50 @@ pub(crate) fn to_material(
         specular_map: map(&m.specular_texture, Encoding::Srgb, "map_Ks")?,
         ambient_map: map(&m.ambient_texture, Encoding::Srgb, "map_Ka")?,
         shininess_map: map(&m.shininess_texture, Encoding::Linear, "map_Ns")?,
+        ..Material::default()
     };
-    if m.normal_texture.is_some() {
-        warnings.push(Warning::new(
-            &place,
-            "bump map ignored: phong does not do bump mapping",
-        ));
-    }
+    let normal_name = m
+        .normal_texture
+        .clone()
+        .or_else(|| m.unknown_param.get("norm").map(|n| n.trim().to_owned()));
+    let key = if m.normal_texture.is_some() {
+        "bump"
+    } else {
+        "norm"
+    };
+    material.normal_map = map(&normal_name, Encoding::Linear, key)?.map(|t| NormalMap {
+        texture: as_normal_map(t),
+        scale: DEFAULT_NORMAL_SCALE,
+    });
     Ok(material)
+}
+
+/// How steep a height map's slopes are as normals: a height step of 1 across one texel tilts
+/// the normal by 45°.
+const HEIGHT_SLOPE: f32 = 1.0;
+
+/// A map read as a normal map: as it is where it has colour (a tangent-space normal map), or,
+/// where every texel is grey, a height map turned into normals by central differences:
+/// `n = normalize(−k·∂h/∂x, −k·∂h/∂y, 1)` with `x` right and `y` up the image (`v` up), stored
+/// as `(n + 1)/2`. The `-bm` multiplier is not read (the cleaning drops map options).
+pub(crate) fn as_normal_map(t: Arc<Texture>) -> Arc<Texture> {
+    let grey = t.texels.iter().all(|v| v.x == v.y && v.y == v.z);
+    if !grey {
+        return t;
+    }
+    let (w, h) = (t.width as i64, t.height as i64);
+    let at = |x: i64, y: i64| t.texels[(y.rem_euclid(h) * w + x.rem_euclid(w)) as usize].x;
+    let mut texels = Vec::with_capacity(t.texels.len());
+    for y in 0..h {
+        for x in 0..w {
+            let dx = 0.5 * (at(x + 1, y) - at(x - 1, y));
+            // Rows go down the image; `y` up is the previous row minus the next.
+            let dy = 0.5 * (at(x, y - 1) - at(x, y + 1));
+            let n = Vec3::new(-HEIGHT_SLOPE * dx, -HEIGHT_SLOPE * dy, 1.0).normalize();
+            texels.push((n + Vec3::ONE) * 0.5);
+        }
+    }
+    Arc::new(Texture::new(t.width, t.height, texels))
 }
 
 /// A texture name relative to the MTL's folder; Windows separators are tried as `/` when the
@@ -312,6 +350,19 @@ mod tests {
         assert_eq!(map_file("-clamp on -s 2 my texture.png"), "my texture.png");
         assert_eq!(map_file("tex.png"), "tex.png");
         assert_eq!(map_file("-o 1 2 3 -blendu off t.png"), "t.png");
+    }
+
+    /// A grey ramp rising by 0.25 per texel to the right (heights 0, 0.25, 0.5, 0.75,
+    /// repeating): at texel 1, ∂h/∂x = (0.5 − 0)/2 = 0.25, so n = normalize(−0.25, 0, 1) and is
+    /// stored as (n + 1)/2. A coloured texture is kept as it is.
+    #[test]
+    fn grey_bump_becomes_normals() {
+        let ramp = (0..4).map(|i| Vec3::splat(0.25 * i as f32)).collect();
+        let n = as_normal_map(Arc::new(Texture::new(4, 1, ramp)));
+        let want = (Vec3::new(-0.25, 0.0, 1.0).normalize() + Vec3::ONE) * 0.5;
+        assert!((n.texels[1] - want).length() < 1e-6, "{}", n.texels[1]);
+        let colour = Arc::new(Texture::new(1, 1, vec![Vec3::new(0.5, 0.5, 1.0)]));
+        assert!(Arc::ptr_eq(&as_normal_map(Arc::clone(&colour)), &colour));
     }
 
     /// `Kd 0.5` (one number) becomes a grey instead of reaching tobj, which would panic.

@@ -162,7 +162,10 @@ pub(crate) fn load_obj(
             }
         }
     }
-    let mesh = merge(&models, materials.len(), file, &mut warnings)?;
+    let mut mesh = merge(&models, materials.len(), file, &mut warnings)?;
+    if materials.iter().any(|m| m.normal_map.is_some()) {
+        add_tangents(&mut mesh, file, &mut warnings);
+    }
     Ok(ObjModel {
         mesh,
         materials,
@@ -393,4 +396,45 @@ fn flatten(part: &mut Part) {
     if part.uvs.is_some() {
         part.uvs = Some(uvs);
     }
+}
+
+/// MikkTSpace tangents for a mesh whose materials have normal maps (they need normals and
+/// texture coordinates; without them the maps are not applied, with a warning).
+fn add_tangents(mesh: &mut Mesh, file: &str, warnings: &mut Vec<Warning>) {
+    if !mesh.has_uvs() {
+        warnings.push(Warning::new(
+            file,
+            "its materials have bump/norm maps but it has no texture coordinates (`vt`); \
+             the maps are not applied",
+        ));
+        return;
+    }
+    if !mesh.has_normals() {
+        let mut part = Part {
+            positions: std::mem::take(&mut mesh.positions),
+            normals: None,
+            uvs: Some(std::mem::take(&mut mesh.uvs)),
+            triangles: std::mem::take(&mut mesh.triangles),
+            material: 0,
+        };
+        flatten(&mut part);
+        mesh.positions = part.positions;
+        mesh.normals = part.normals.unwrap_or_default();
+        mesh.uvs = part.uvs.unwrap_or_default();
+        mesh.triangles = part.triangles;
+    }
+    let mut part = crate::gltf::tangents::Part {
+        positions: std::mem::take(&mut mesh.positions),
+        normals: std::mem::take(&mut mesh.normals),
+        uvs: Some(std::mem::take(&mut mesh.uvs)),
+        tangents: None,
+        triangles: std::mem::take(&mut mesh.triangles),
+        material: None,
+    };
+    crate::gltf::tangents::generate(&mut part);
+    mesh.positions = part.positions;
+    mesh.normals = part.normals;
+    mesh.uvs = part.uvs.unwrap_or_default();
+    mesh.tangents = part.tangents.unwrap_or_default();
+    mesh.triangles = part.triangles;
 }

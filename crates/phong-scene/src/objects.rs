@@ -10,14 +10,18 @@
 //! two_sided = true          # default
 //! ```
 //!
-//! A mesh uses its own MTL materials unless `material` is set, which then covers every face.
+//! A mesh uses its own MTL (or glTF) materials unless `material` is set, which then covers
+//! every face. A `.gltf`/`.glb` mesh is all its scene's primitives in one mesh, placed by its
+//! node hierarchy and then by the object's transform; its lights and cameras are not used (the
+//! scene file has its own), and its `doubleSided` gives way to the object's `two_sided`.
 
 use crate::deser::OBJECT_TYPES;
 use crate::errors::SceneError;
 use crate::format::{ObjectDef, ObjectType, ShadingDef};
+use crate::gltf::{load_gltf, GltfOptions};
 use crate::lights::check_keys;
 use crate::locate::{path_in, Seg};
-use crate::obj::{load_obj, ObjError, ObjOptions, NO_MATERIAL};
+use crate::obj::{load_obj, ObjError, ObjModel, ObjOptions, NO_MATERIAL};
 use crate::resolve::Resolver;
 use crate::transform::ObjectTransform;
 use glam::Vec3;
@@ -136,19 +140,37 @@ impl Resolver<'_, '_, '_> {
             .extension()
             .map(|e| e.to_string_lossy().to_lowercase())
             .unwrap_or_default();
-        if ext != "obj" {
-            return Err(self.check.invalid(
-                &at("file"),
-                format!("`{shown}`: unsupported mesh format; expected an .obj file (OBJ+MTL)"),
-            ));
+        let model = match ext.as_str() {
+            "obj" => {
+                let options = ObjOptions {
+                    display: &shown,
+                    limits: self.limits,
+                    triangles_before: self.triangles,
+                    materials: material.is_none(),
+                };
+                load_obj(&file, &options, &mut self.textures)
+            }
+            "gltf" | "glb" => {
+                let options = GltfOptions {
+                    display: &shown,
+                    limits: self.limits,
+                    triangles_before: self.triangles,
+                    materials: material.is_none(),
+                    camera: None,
+                    split_sides: false,
+                };
+                gltf_mesh(&file, &options)
+            }
+            _ => {
+                return Err(self.check.invalid(
+                    &at("file"),
+                    format!(
+                        "`{shown}`: unsupported mesh format; expected .obj (OBJ+MTL), .gltf or .glb"
+                    ),
+                ))
+            }
         }
-        let options = ObjOptions {
-            display: &shown,
-            limits: self.limits,
-            triangles_before: self.triangles,
-            materials: material.is_none(),
-        };
-        let model = load_obj(&file, &options, &mut self.textures).map_err(|e| match e {
+        .map_err(|e| match e {
             ObjError::Io(e) => self
                 .check
                 .invalid(&at("file"), format!("cannot read `{shown}`: {e}")),
@@ -211,5 +233,27 @@ impl Resolver<'_, '_, '_> {
             t.translate = self.check.vector(&at("translate"), p.0)?;
         }
         Ok(t)
+    }
+}
+
+/// A glTF file as one mesh with its materials, the shape an OBJ load has.
+fn gltf_mesh(file: &std::path::Path, options: &GltfOptions<'_>) -> Result<ObjModel, ObjError> {
+    let mut model = load_gltf(file, options)?;
+    if !model.lights.is_empty() || model.camera.is_some() {
+        model.warnings.push(crate::errors::Warning::new(
+            options.display,
+            "its lights and cameras are not used in a scene file (only its meshes)",
+        ));
+    }
+    match model.meshes.pop() {
+        Some(mesh) if !mesh.triangles.is_empty() => Ok(ObjModel {
+            mesh,
+            materials: model.materials,
+            warnings: model.warnings,
+        }),
+        _ => Err(ObjError::Broken(
+            crate::errors::Location::file(options.display),
+            "has no triangles to draw (no mesh primitive in its scene)".into(),
+        )),
     }
 }

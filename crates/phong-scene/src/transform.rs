@@ -75,6 +75,16 @@ impl ObjectTransform {
             // Unit in, non-zero out (the matrix is invertible), so the result is unit again.
             *n = (normal_matrix * *n).normalize_or(*n);
         }
+        // Tangents follow the surface (the plain matrix); a mirror flips the handedness.
+        let flip = if linear.determinant() < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        for t in &mut mesh.tangents {
+            let xyz = (linear * t.truncate()).normalize_or(t.truncate());
+            *t = xyz.extend(t.w * flip);
+        }
         if linear.determinant() < 0.0 {
             for t in &mut mesh.triangles {
                 t.swap(1, 2);

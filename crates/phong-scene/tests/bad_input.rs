@@ -271,7 +271,7 @@ fn missing_type() {
 /// A file that is neither .toml nor .obj is refused by its extension.
 #[test]
 fn unsupported_extension() {
-    let e = load(std::path::Path::new("model.gltf"), &LoadOptions::default()).unwrap_err();
+    let e = load(std::path::Path::new("model.fbx"), &LoadOptions::default()).unwrap_err();
     assert!(matches!(e, SceneError::Unsupported { .. }), "{e}");
-    assert!(e.to_string().contains("unsupported file type .gltf"), "{e}");
+    assert!(e.to_string().contains("unsupported file type .fbx"), "{e}");
 }

@@ -211,3 +211,98 @@ fn summary_counts() {
     assert!(text.contains("triangles: 4\n"), "{text}");
     assert!(text.contains("bounds: [0, -1, -1] to [4, 1, 1]"), "{text}");
 }
+
+/// A camera, a point light and one plane y = 0 whose material `m` has the lines `material`.
+fn plane_scene(camera_y: f32, light_y: f32, material: &str) -> String {
+    format!(
+        "[camera]\neye = [0.0, {camera_y}, 5.0]\ntarget = [0.0, 0.0, 0.0]\n\n\
+         [[light]]\ntype = \"point\"\nposition = [0.0, {light_y}, 0.0]\n\n\
+         [material.m]\n{material}\n\n\
+         [[object]]\ntype = \"plane\"\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\nmaterial = \"m\"\n"
+    )
+}
+
+/// Shininess 0 with a specular colour: S = max(0, r·v)^0 = 1 everywhere lit, a trap named at
+/// the material's `shininess` key (line 12: camera 1–3, light 5–7, [material.m] from 9).
+#[test]
+fn shininess_zero_is_a_trap() {
+    let (_dir, l) = load_file(&plane_scene(
+        2.0,
+        3.0,
+        "diffuse = 0.5\nspecular = 0.5\nshininess = 0.0",
+    ));
+    let w = warnings(&l);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(
+        w[0].location
+            .ends_with("scene.toml:12:13: [material.m] key `shininess`"),
+        "{}",
+        w[0]
+    );
+    assert!(w[0].message.contains("whole lit side"), "{}", w[0]);
+}
+
+/// Shininess 0 without a specular colour changes nothing: no warning.
+#[test]
+fn shininess_zero_without_specular_is_quiet() {
+    let l = load_text(&plane_scene(2.0, 3.0, "diffuse = 0.5\nshininess = 0.0")).unwrap();
+    assert!(messages(&l).is_empty(), "{:?}", messages(&l));
+}
+
+/// A camera above the plane y = 0 and a light below it: the side the camera sees has n·l < 0
+/// for that light.
+#[test]
+fn light_behind_a_plane_is_a_trap() {
+    let l = load_text(&plane_scene(2.0, -3.0, "diffuse = 0.5")).unwrap();
+    let w = messages(&l);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].contains("[[light]] #1 key `position`"), "{w:?}");
+    assert!(
+        w[0].contains("far side of the plane [[object]] #1"),
+        "{w:?}"
+    );
+    assert!(w[0].contains("n·l gate"), "{w:?}");
+}
+
+/// A spot with cutoff 60° and exponent 20: cos(60°)^20 = 0.5^20 = 9.5e-7 < 1/255, the edge is
+/// invisible; the light is gone by acos((1/255)^(1/20)) = acos(0.7581) = 40.7°.
+#[test]
+fn spot_exponent_hiding_the_edge_is_a_trap() {
+    let l = load_text(
+        "[[light]]\ntype = \"spot\"\nposition = [0.0, 3.0, 0.0]\ndirection = [0, -1, 0]\n\
+         cutoff = 60.0\nexponent = 20.0\n\n\
+         [[object]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1.0\n",
+    )
+    .unwrap();
+    let w = messages(&l);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].contains("key `exponent`"), "{w:?}");
+    assert!(w[0].contains("cos(60.0°)^20 = 9.54e-7"), "{w:?}");
+    assert!(w[0].contains("gone by 40.7°"), "{w:?}");
+}
+
+/// cutoff 30° with exponent 2: cos(30°)² = 0.75, well visible: no warning.
+#[test]
+fn mild_spot_exponent_is_quiet() {
+    let l = load_text(
+        "[[light]]\ntype = \"spot\"\nposition = [0.0, 3.0, 0.0]\ndirection = [0, -1, 0]\n\
+         cutoff = 30.0\nexponent = 2.0\n\n\
+         [[object]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1.0\n",
+    )
+    .unwrap();
+    assert!(messages(&l).is_empty(), "{:?}", messages(&l));
+}
+
+/// A small but non-zero constant term still blows up: [0.001, 0, 1] with a plane 0.01 away
+/// gives att = 1/(0.001 + 0.0001) = 909 > 100.
+#[test]
+fn small_constant_term_still_explodes() {
+    let l = load_text(
+        "[[light]]\ntype = \"point\"\nposition = [0.0, 1.01, 0.0]\nattenuation = [0.001, 0.0, 1.0]\n\n\
+         [[object]]\ntype = \"plane\"\npoint = [0, 1, 0]\nnormal = [0, 1, 0]\n",
+    )
+    .unwrap();
+    let w = messages(&l);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].contains("att = 9.09"), "{w:?}");
+}

@@ -154,6 +154,7 @@ fn triangle_limit() {
             max_triangles: 3,
             ..Limits::default()
         },
+        ..LoadOptions::default()
     };
     let text = "[[object]]\ntype = \"mesh\"\nfile = \"mapped.obj\"\n";
     let e = load_str(text, &data().join("scene.toml"), &options).unwrap_err();

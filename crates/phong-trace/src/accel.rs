@@ -10,7 +10,7 @@ use crate::packet::RayPacket;
 use crate::primitives::{plane, LeafPrim, PlaneData};
 use crate::ray::{Hit, Ray, NO_HIT};
 use crate::{traverse, validate};
-use phong_model::{Mesh, Object, Plane, RenderError, Scene, Sphere};
+use phong_model::{Mesh, NormalMap, Object, Plane, RenderError, Scene, Sphere};
 use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
@@ -53,6 +53,8 @@ pub struct Accel {
     pub(crate) tri_offsets: Vec<u32>,
     pub(crate) spheres: Vec<Sphere>,
     pub(crate) plane_objects: Vec<Plane>,
+    /// Each material's normal map (indexed like the scene's materials), for [`Accel::surface`].
+    pub(crate) normal_maps: Vec<Option<NormalMap>>,
     simd: SimdLevel,
     build_ms: f64,
 }
@@ -112,6 +114,11 @@ impl Accel {
             tri_offsets,
             spheres,
             plane_objects,
+            normal_maps: scene
+                .materials
+                .iter()
+                .map(|m| m.normal_map.clone())
+                .collect(),
             simd,
             build_ms: 0.0,
         };

@@ -143,7 +143,8 @@ pub(crate) fn render_block(
 ) -> [Color; PACKET_SIZE] {
     let mut sum = [Vec3::ZERO; PACKET_SIZE];
     let mut packet = RayPacket::default();
-    let background = shader.scene.settings.background;
+    // The mask's emission flag owns the background seen by camera rays (see `whitted`).
+    let background = shader.primary_background();
     for sample in 0..strata.samples {
         shader
             .accel

@@ -37,6 +37,7 @@
 //! | [`accel`] | the queries, with run-time SIMD dispatch |
 //! | `whitted`, `shadow`, `block` | shading, recursion, the shadow packets of a block, the blocks |
 //! | [`tracer`], [`embree`] | the `Renderer`, and Embree's benchmark ray set |
+//! | [`explain`] | one pixel re-traced with every step recorded (`phong explain`) |
 //!
 //! Benchmarks: `cargo run --release -p phong-trace --example bench -- SCENE.json` on the scenes
 //! of `bench/` (see the example's documentation).
@@ -80,6 +81,7 @@ mod block;
 mod build;
 mod bvh;
 pub mod embree;
+pub mod explain;
 mod lanes;
 mod leaf;
 mod packet;
@@ -99,6 +101,7 @@ mod whitted;
 
 pub use accel::{Accel, SimdLevel};
 pub use embree::RayCastReport;
+pub use explain::PixelExplanation;
 pub use ray::{offset_epsilon, Hit, Ray};
 pub use stats::TreeStats;
 pub use surface::SurfaceHit;

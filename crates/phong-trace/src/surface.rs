@@ -2,8 +2,10 @@
 //! the texture coordinate, and whether the surface is two-sided.
 //!
 //! Meshes interpolate their vertex normals with the hit's barycentrics and renormalize (the
-//! face normal where the mesh has none), and their texture coordinates likewise; spheres have
-//! the outward normal; planes the normal as given.
+//! face normal where the mesh has none), and their texture coordinates likewise; where the
+//! mesh has tangents and the triangle's material a normal map, the interpolated normal is then
+//! perturbed by [`phong_model::perturb_normal`] (the geometric normal is not). Spheres have the
+//! outward normal; planes the normal as given.
 
 use crate::accel::Accel;
 use crate::ray::{Hit, Ray};
@@ -49,11 +51,25 @@ impl Accel {
             let uv = mesh
                 .has_uvs()
                 .then(|| mesh.uvs[a] * w + mesh.uvs[b] * hit.u + mesh.uvs[c] * hit.v);
+            let material = mesh.triangle_materials[t];
+            let normal_map = self
+                .normal_maps
+                .get(material as usize)
+                .and_then(Option::as_ref);
+            let shading = match (normal_map, uv) {
+                (Some(map), Some(uv)) if mesh.has_tangents() => {
+                    let tangent =
+                        mesh.tangents[a] * w + mesh.tangents[b] * hit.u + mesh.tangents[c] * hit.v;
+                    // The handedness is per vertex; the first corner's stands for the triangle.
+                    map.apply(shading, tangent.truncate().extend(mesh.tangents[a].w), uv)
+                }
+                _ => shading,
+            };
             SurfaceHit {
                 position,
                 shading_normal: shading,
                 geometric_normal: geometric,
-                material: mesh.triangle_materials[t],
+                material,
                 uv,
                 two_sided: mesh.two_sided,
             }
@@ -112,6 +128,43 @@ mod tests {
 
     fn hit(a: &Accel, ray: &Ray) -> SurfaceHit {
         a.surface(ray, &a.intersect(ray).expect("a hit"))
+    }
+
+    /// A normal map whose one texel is (1, 0.5, 0.5), i.e. tangent-space (1, 0, 0): with
+    /// tangent +x the shading normal becomes +x, the geometric normal stays +z.
+    #[test]
+    fn normal_map_tilts_the_shading_normal() {
+        use phong_model::{NormalMap, Texture, Vec4};
+        let mesh = Mesh {
+            positions: vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+            normals: vec![Vec3::Z; 3],
+            uvs: vec![Vec2::ZERO, Vec2::X, Vec2::Y],
+            tangents: vec![Vec4::new(1.0, 0.0, 0.0, 1.0); 3],
+            triangles: vec![[0, 1, 2]],
+            triangle_materials: vec![0],
+            ..Mesh::default()
+        };
+        let texel = Vec3::new(1.0, 0.5, 0.5);
+        let material = Material {
+            normal_map: Some(NormalMap {
+                texture: Arc::new(Texture::new(1, 1, vec![texel])),
+                scale: 1.0,
+            }),
+            ..Material::default()
+        };
+        let scene = Scene {
+            materials: vec![material],
+            objects: vec![Object::Mesh(Arc::new(mesh))],
+            ..Scene::default()
+        };
+        let a = Accel::new(&scene).expect("a valid scene");
+        let s = hit(&a, &Ray::new(Vec3::new(0.25, 0.25, 2.0), Vec3::NEG_Z));
+        assert!(
+            (s.shading_normal - Vec3::X).length() < 1e-6,
+            "{}",
+            s.shading_normal
+        );
+        assert_eq!(s.geometric_normal, Vec3::Z);
     }
 
     /// A sphere seen head-on from (0, 0, 5): hit at (0, 0, 1), outward normal +z.

@@ -88,6 +88,12 @@ fn mesh(i: usize, m: &Mesh, materials: usize) -> Result<(), RenderError> {
             m.uvs.len()
         )));
     }
+    if !m.tangents.is_empty() && m.tangents.len() != n {
+        return Err(invalid(format!(
+            "{name} has {} tangents for {n} positions",
+            m.tangents.len()
+        )));
+    }
     if m.triangle_materials.len() != m.triangles.len() {
         return Err(invalid(format!(
             "{name} has {} triangle materials for {} triangles",

@@ -8,12 +8,19 @@
 //! secondary rays at depth `d + 1`. Total internal reflection adds `kt` to the reflected ray's
 //! weight. Directions use the shading normal; ray origins are offset along the geometric
 //! normal by `eps = 1e-4 · max(1, max_abs_component(p))`, to the side the new ray goes.
+//!
+//! `scene.settings.terms` ([`phong_model::TermMask`]) applies at the camera ray's first hit
+//! (depth 1) only: the local terms through `shade_masked`, `kr` under its reflection flag, `kt`
+//! under its transmission flag (also where total internal reflection sends `kt` along the mirror
+//! ray). Deeper hits use the whole model. The whole-model mask takes the unmasked path.
 
 use crate::accel::Accel;
 use crate::ray::{offset_epsilon, Ray};
 use crate::surface::SurfaceHit;
 use glam::Vec3;
-use phong_model::{shade, Color, LightSample, Scene, ShadingMaterial, SurfacePoint};
+use phong_model::{
+    shade, shade_masked, Color, LightSample, Scene, ShadingMaterial, SurfacePoint, TermMask,
+};
 use std::cell::Cell;
 
 /// Rays cast besides the primary ones, counted per worker and summed after the frame.
@@ -54,7 +61,7 @@ pub(crate) fn shadow_ray(s: &SurfaceHit, sample: &LightSample) -> Ray {
 /// A secondary ray from `p` along `dir`, its origin offset by `eps` along `n_geom` to the
 /// side `dir` goes.
 #[inline]
-fn secondary_ray(p: Vec3, dir: Vec3, n_geom: Vec3, eps: f32) -> Ray {
+pub(crate) fn secondary_ray(p: Vec3, dir: Vec3, n_geom: Vec3, eps: f32) -> Ray {
     let side = if dir.dot(n_geom) < 0.0 {
         -n_geom
     } else {
@@ -106,12 +113,54 @@ impl Shader<'_> {
     }
 
     /// The material coefficients at `s` (its texture maps where it has a texture coordinate).
-    fn material(&self, s: &SurfaceHit) -> ShadingMaterial {
+    pub fn material(&self, s: &SurfaceHit) -> ShadingMaterial {
         let m = &self.scene.materials[s.material as usize];
         match s.uv {
             Some(uv) => m.at(uv),
             None => m.untextured(),
         }
+    }
+
+    /// The mask in force at a hit of `depth`: the scene's at the camera ray's first hit, `None`
+    /// (the whole model) deeper or where the scene's mask is the whole model.
+    #[inline]
+    pub fn mask_at(&self, depth: u32) -> Option<&TermMask> {
+        let terms = &self.scene.settings.terms;
+        (depth == 1 && !terms.is_all()).then_some(terms)
+    }
+
+    /// What a camera ray that misses shows: the background, unless the mask drops emission
+    /// (which owns it).
+    #[inline]
+    pub fn primary_background(&self) -> Color {
+        match self.mask_at(1) {
+            Some(m) if !m.emission => Color::ZERO,
+            _ => self.scene.settings.background,
+        }
+    }
+
+    /// The weights of the mirror and refracted rays at a hit of material `m`, arriving along
+    /// `dir` with shading normal `n`, under `mask`: `(kr [+ kt under total internal
+    /// reflection], Some((kt, refracted direction)))`.
+    #[inline]
+    pub fn secondary_weights(
+        m: &phong_model::Material,
+        dir: Vec3,
+        n: Vec3,
+        mask: Option<&TermMask>,
+    ) -> (Color, Option<(Color, Vec3)>) {
+        let (keep_r, keep_t) = mask.map_or((true, true), |m| (m.reflection, m.transmission));
+        let kr = if keep_r { m.reflect } else { Vec3::ZERO };
+        let kt = if keep_t { m.transmit } else { Vec3::ZERO };
+        let mut reflect_weight = kr;
+        let mut refracted = None;
+        if kt != Vec3::ZERO {
+            match refract(dir, n, m.ior) {
+                Some(t) => refracted = Some((kt, t)),
+                None => reflect_weight += kt,
+            }
+        }
+        (reflect_weight, refracted)
     }
 
     /// `I_total` at the `depth`-th surface `s` of a path arriving along `ray`.
@@ -137,26 +186,31 @@ impl Shader<'_> {
                 !self.accel.occluded(&shadow_ray(s, sample))
             })
         };
-        let local = shade(
-            &point,
-            &self.material(s),
-            &self.scene.lights,
-            settings.specular,
-            &mut visible,
-        );
+        let material = self.material(s);
+        let mask = self.mask_at(depth);
+        let local = match mask {
+            None => shade(
+                &point,
+                &material,
+                &self.scene.lights,
+                settings.specular,
+                &mut visible,
+            ),
+            Some(mask) => shade_masked(
+                &point,
+                &material,
+                &self.scene.lights,
+                settings.specular,
+                mask,
+                &mut visible,
+            ),
+        };
         if depth >= settings.max_depth {
             return local;
         }
         let m = &self.scene.materials[s.material as usize];
-        let (kr, kt) = (m.reflect, m.transmit);
-        let mut reflect_weight = kr;
-        let mut refracted = None;
-        if kt != Vec3::ZERO {
-            match refract(ray.dir, s.shading_normal, m.ior) {
-                Some(t) => refracted = Some(t),
-                None => reflect_weight += kt,
-            }
-        }
+        let (reflect_weight, refracted) =
+            Self::secondary_weights(m, ray.dir, s.shading_normal, mask);
         let eps = offset_epsilon(s.position);
         let mut total = local;
         if reflect_weight != Vec3::ZERO {
@@ -165,7 +219,7 @@ impl Shader<'_> {
             let ray = secondary_ray(s.position, r, s.geometric_normal, eps);
             total += reflect_weight * self.trace(&ray, depth + 1, counters);
         }
-        if let Some(t) = refracted {
+        if let Some((kt, t)) = refracted {
             Counters::bump(&counters.secondary);
             let ray = secondary_ray(s.position, t, s.geometric_normal, eps);
             total += kt * self.trace(&ray, depth + 1, counters);

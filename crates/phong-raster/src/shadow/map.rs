@@ -55,13 +55,14 @@ impl Map {
             rect,
             depth: &mut map.depth,
             ids: &mut [],
+            bary: &mut [],
         };
         match proj {
             Projection::Ortho { .. } => {
                 // The map covers the scene's bounds, so no vertex needs clipping.
                 for tri in &data.triangles {
                     let v = tri.map(|k| verts[k as usize].1);
-                    draw_triangle(&v, 0, false, &mut target);
+                    draw_triangle(&v, 0, false, false, &mut target);
                 }
             }
             Projection::Persp { znear, .. } => {
@@ -70,9 +71,11 @@ impl Map {
                     let c = tri.map(|k| verts[k as usize].0);
                     if c.iter().all(|c| planes.outcode(*c) == 0) {
                         let v = tri.map(|k| verts[k as usize].1);
-                        draw_triangle(&v, 0, false, &mut target);
+                        draw_triangle(&v, 0, false, false, &mut target);
                     } else {
-                        planes.clip(c, &mut |piece| draw_triangle(&piece, 0, false, &mut target));
+                        planes.clip(c, &mut |piece| {
+                            draw_triangle(&piece, 0, false, false, &mut target)
+                        });
                     }
                 }
             }

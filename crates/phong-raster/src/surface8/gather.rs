@@ -1,5 +1,5 @@
 //! The gather step of [`super::surfaces8`]: for each of eight samples, which primitive it shows
-//! and references to that primitive's data (vertices, normals, sphere, plane, material), so the
+//! and references to that primitive's data (normals, sphere, plane, material), so the
 //! lane vectors can be built straight from them. Eight triangles — the common case — take a
 //! path without data-dependent branches.
 
@@ -33,11 +33,9 @@ pub(super) enum Kind {
 #[derive(Clone, Copy)]
 pub(super) struct Refs<'a> {
     pub kind: [Kind; LANES],
-    /// Triangle vertex 0, sphere centre or plane point.
+    /// Sphere centre or plane point.
     pub p0: [&'a Vec3; LANES],
-    pub p1: [&'a Vec3; LANES],
-    pub p2: [&'a Vec3; LANES],
-    /// Vertex normals (`n0` holds a plane's normal).
+    /// Vertex normals (`n0` holds a flat triangle's face normal, a plane's normal).
     pub n0: [&'a Vec3; LANES],
     pub n1: [&'a Vec3; LANES],
     pub n2: [&'a Vec3; LANES],
@@ -62,8 +60,6 @@ impl Refs<'_> {
     pub fn copy_lane(&mut self, from: usize, to: usize) {
         self.kind[to] = self.kind[from];
         self.p0[to] = self.p0[from];
-        self.p1[to] = self.p1[from];
-        self.p2[to] = self.p2[from];
         self.n0[to] = self.n0[from];
         self.n1[to] = self.n1[from];
         self.n2[to] = self.n2[from];
@@ -110,8 +106,6 @@ pub(super) fn gather<'a>(data: &'a SceneData, ids: &[u32]) -> Gathered<'a> {
     let mut g = Refs {
         kind: [Kind::Empty; LANES],
         p0: [&ZERO; LANES],
-        p1: [&ZERO; LANES],
-        p2: [&ZERO; LANES],
         n0: [&ZERO; LANES],
         n1: [&ZERO; LANES],
         n2: [&ZERO; LANES],
@@ -125,17 +119,15 @@ pub(super) fn gather<'a>(data: &'a SceneData, ids: &[u32]) -> Gathered<'a> {
         // Eight triangles: the common case, gathered without a data-dependent branch.
         let mut modes = 0u32;
         let mut textured = 0u32;
-        let m0 = data.triangle_info[(ids[0] - 1) as usize] & INFO_MATERIAL_MASK;
+        let m0 = data.tri_shade[(ids[0] - 1) as usize].info & INFO_MATERIAL_MASK;
         for (lane, &id) in ids.iter().enumerate() {
             let t = id - 1;
-            let tri = data.triangles[t as usize];
-            let info = data.triangle_info[t as usize];
-            g.p0[lane] = &data.positions[tri[0] as usize];
-            g.p1[lane] = &data.positions[tri[1] as usize];
-            g.p2[lane] = &data.positions[tri[2] as usize];
-            g.n0[lane] = &data.normals[tri[0] as usize];
-            g.n1[lane] = &data.normals[tri[1] as usize];
-            g.n2[lane] = &data.normals[tri[2] as usize];
+            // One record per triangle: its normals (a flat one's face normal) and info.
+            let rec = &data.tri_shade[t as usize];
+            let info = rec.info;
+            g.n0[lane] = &rec.normals[0];
+            g.n1[lane] = &rec.normals[1];
+            g.n2[lane] = &rec.normals[2];
             g.prim[lane] = t;
             let mode = (info >> INFO_MODE_SHIFT).min(MODE_GOURAUD);
             g.kind[lane] = TRIANGLE_KINDS[mode as usize];
@@ -160,19 +152,14 @@ pub(super) fn gather<'a>(data: &'a SceneData, ids: &[u32]) -> Gathered<'a> {
             };
             let material = match prim {
                 Primitive::Triangle(t) => {
-                    let tri = data.triangles[t as usize];
-                    let info = data.triangle_info[t as usize];
-                    g.p0[lane] = &data.positions[tri[0] as usize];
-                    g.p1[lane] = &data.positions[tri[1] as usize];
-                    g.p2[lane] = &data.positions[tri[2] as usize];
+                    let rec = &data.tri_shade[t as usize];
+                    let info = rec.info;
+                    g.n0[lane] = &rec.normals[0];
+                    g.n1[lane] = &rec.normals[1];
+                    g.n2[lane] = &rec.normals[2];
                     g.prim[lane] = t;
                     g.kind[lane] = match info >> INFO_MODE_SHIFT {
-                        MODE_PHONG => {
-                            g.n0[lane] = &data.normals[tri[0] as usize];
-                            g.n1[lane] = &data.normals[tri[1] as usize];
-                            g.n2[lane] = &data.normals[tri[2] as usize];
-                            Kind::Smooth
-                        }
+                        MODE_PHONG => Kind::Smooth,
                         MODE_FLAT => {
                             any_flat = true;
                             Kind::Flat

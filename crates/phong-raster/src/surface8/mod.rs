@@ -1,13 +1,16 @@
 //! The shading points of eight samples at once: the SIMD form of [`crate::surface`]. Each lane's
-//! primitive data (triangle vertices and normals, sphere centre, plane) is gathered into
-//! structure-of-arrays form, then the unit primary rays, the intersections, the interpolated
-//! normals and the hit points are computed on eight lanes with the same operations in the same
-//! order as the scalar code and the ray tracer (plain `+ − × ÷ √`, no fused multiply-add; only
-//! the ray's divisions by the image size are products with reciprocals), so the points are the
-//! tracer's to within a few ulp.
+//! primitive data (triangle normals, sphere centre, plane) is gathered into structure-of-arrays
+//! form. A triangle's point comes from what the visibility pass left at the sample — the
+//! perspective-correct barycentric weights (interpolating the normals) and the depth key `1/z`
+//! (the distance along the tracer's unit primary ray) — with no re-intersection; spheres and
+//! planes are intersected exactly with the tracer's formulas (plain `+ − × ÷ √`, no fused
+//! multiply-add; only the ray's divisions by the image size are products with reciprocals).
+//! Snapping the vertices to 1/256 sample moves a triangle's point by far less than a pixel's
+//! footprint, so the two back ends still agree to rounding away from silhouettes.
 //!
 //! The common case — eight samples of smooth, untextured triangles of one material — stays on
-//! the fast path; texture lookups, Gouraud colours and degenerate normals are finished per lane.
+//! the fast path; texture lookups, Gouraud colours, clipped pieces (no weights: the ray is
+//! intersected, per lane) and degenerate normals are finished per lane.
 
 mod finish;
 mod gather;
@@ -21,6 +24,9 @@ use gather::{gather, lanes_of, Gathered, Kind};
 use glam::Vec3;
 use std::ops::{Add, Neg, Sub};
 
+/// Lane `l` holds `l`: the column offsets of a group's samples.
+const LANE_STEPS: [f32; LANES] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
+
 /// Eight lit points, and for lanes not to light their final colour.
 pub struct Surfaces8<V: Lanes> {
     /// Geometry of the lanes.
@@ -33,18 +39,31 @@ pub struct Surfaces8<V: Lanes> {
     pub fixed: [Vec3; LANES],
 }
 
-/// The points of samples `(i0 + k, j)` for the `n ≤ 8` ids `ids`.
+/// What the visibility pass left at up to eight neighbouring samples of a row.
+pub struct Hits<'a> {
+    /// Primitive ids.
+    pub ids: &'a [u32],
+    /// Depth keys (`1/z`).
+    pub keys: &'a [f32],
+    /// Barycentric weights of the triangle lanes ([`crate::raster::TileTarget::bary`]).
+    pub bary: &'a [[f32; 2]],
+}
+
+/// The points of samples `(i0 + k, j)` for the `n ≤ 8` samples `hits`; lanes that show
+/// nothing get `background`.
 #[inline(always)]
 pub fn surfaces8<V: Lanes>(
     data: &SceneData,
     view: &View,
     gouraud: &[Vec3],
-    ids: &[u32],
+    hits: &Hits,
     i0: u32,
     j: u32,
+    background: Vec3,
 ) -> Surfaces8<V> {
+    let ids = hits.ids;
     let n = ids.len().min(LANES);
-    let mut fixed = [data.scene.settings.background; LANES];
+    let mut fixed = [background; LANES];
     let Gathered {
         refs: g,
         uniform,
@@ -58,11 +77,9 @@ pub fn surfaces8<V: Lanes>(
     // Unit primary rays as `CameraRays::direction` computes them, with its divisions by the
     // image size and the grid replaced by products with reciprocals (a last-bit difference).
     let r = &view.rays;
-    let xs: [f32; LANES] = std::array::from_fn(|l| {
-        let (x, _) = view.image_point(i0 + l as u32, j);
-        x
-    });
-    let x = V::load(&xs);
+    // `View::image_point` of the eight samples, `(i + ½) / a`, in one division: `i0 + ½ + l`
+    // is exact in `f32` (columns are far below 2²²), so every lane is the scalar value.
+    let x = (V::splat(i0 as f32 + 0.5) + V::load(&LANE_STEPS)) / V::splat(view.grid.a as f32);
     let (_, y) = view.image_point(i0, j);
     let sx = (x * V::splat(2.0 / r.width) - V::splat(1.0))
         * V::splat(r.tan_half_fov)
@@ -73,29 +90,35 @@ pub fn surfaces8<V: Lanes>(
         .add(V3::splat(r.up).scale(sy));
     let d = dir.scale(V::splat(1.0) / dir.dot(dir).sqrt());
     let eye = V3::<V>::splat(r.eye);
-    let p0 = lanes_of::<V>(&g.p0);
     let zero = V::splat(0.0);
-    // Triangles: Möller–Trumbore in the tracer's order.
-    let e1 = lanes_of::<V>(&g.p1).sub(p0);
-    let e2 = lanes_of::<V>(&g.p2).sub(p0);
-    let pvec = cross(d, e2);
-    let det = e1.dot(pvec);
-    let inv = V::splat(1.0) / det;
-    let tvec = eye.sub(p0);
-    let u = tvec.dot(pvec) * inv;
-    let qvec = cross(tvec, e1);
-    let v = d.dot(qvec) * inv;
-    let mut t = e2.dot(qvec) * inv;
-    let w = V::splat(1.0) - u - v;
+    let one = V::splat(1.0);
+    // Triangles: the visibility pass left the perspective-correct weights and the depth key
+    // `1/z` of the sample, so the hit is `eye + d·t` with `t = z / (d·f)`, no re-intersection.
+    let mut bu = [0.0f32; LANES];
+    let mut bv = [0.0f32; LANES];
+    let mut keys = [1.0f32; LANES];
+    for l in 0..n {
+        [bu[l], bv[l]] = hits.bary[l];
+        keys[l] = hits.keys[l];
+    }
+    // The pairs are the weights times the key (the visibility pass saves a division).
+    let key = V::load(&keys);
+    let inv_key = one / key;
+    let (u, v) = (V::load(&bu) * inv_key, V::load(&bv) * inv_key);
+    let w = one - u - v;
+    let d_dot_f = d.dot(V3::splat(r.forward));
+    let mut t = inv_key / d_dot_f;
     let n0 = lanes_of::<V>(&g.n0);
     let mut normal = n0
         .scale(w)
         .add(lanes_of::<V>(&g.n1).scale(u))
         .add(lanes_of::<V>(&g.n2).scale(v));
     if any_flat {
-        normal = V3::select(is(Kind::Flat), cross(e1, e2), normal);
+        // A flat triangle's record holds its face normal in `n0`.
+        normal = V3::select(is(Kind::Flat), n0, normal);
     }
     if any_analytic {
+        let p0 = lanes_of::<V>(&g.p0);
         let sphere = is(Kind::Sphere);
         let plane = is(Kind::Plane);
         // Spheres: the tracer's stable root.
@@ -123,10 +146,10 @@ pub fn surfaces8<V: Lanes>(
     let len2 = normal.dot(normal);
     let unit = normal.scale(V::splat(1.0) / len2.sqrt());
     let view_dir = d.neg();
-    // A zero or non-finite normal (degenerate triangle, hit at a centre) or a triangle seen
-    // exactly edge-on (det = 0, only snapping made it cover a sample) takes the slow path.
+    // A zero or non-finite normal (degenerate triangle, hit at a centre) or a clipped
+    // triangle piece (no weights: NaN) takes the slow path, which intersects the ray.
     let tri = is(Kind::Smooth) | is(Kind::Flat) | is(Kind::Gouraud);
-    let bad = !len2.gt(zero) | !(len2 * zero).eq(zero) | (det.eq(zero) & tri);
+    let bad = !len2.gt(zero) | !(len2 * zero).eq(zero) | (!u.eq(u) & tri);
     let bad = bad.to_bools();
     let mut lit: [bool; LANES] = std::array::from_fn(|l| g.kind[l] != Kind::Empty);
     let mat = match (uniform, mixed) {
@@ -213,14 +236,4 @@ fn lanes3_of<V: Lanes>(
 #[inline(always)]
 fn lanes3<V: Lanes>(v: V3<V>) -> [[f32; LANES]; 3] {
     [v.x.to_array(), v.y.to_array(), v.z.to_array()]
-}
-
-/// glam's cross product order on lanes.
-#[inline(always)]
-fn cross<V: Lanes>(a: V3<V>, b: V3<V>) -> V3<V> {
-    V3 {
-        x: a.y * b.z - b.y * a.z,
-        y: a.z * b.x - b.z * a.x,
-        z: a.x * b.y - b.x * a.y,
-    }
 }

@@ -217,6 +217,7 @@ pub fn ground_quad(half: f32, repeat: f32, material: u32) -> Mesh {
         triangle_materials: vec![material; 2],
         shading: ShadingMode::Phong,
         two_sided: true,
+        ..Default::default()
     }
 }
 
@@ -271,5 +272,6 @@ pub fn closed_box(center: Vec3, half: f32, material: u32) -> Mesh {
         triangles,
         shading: ShadingMode::Phong,
         two_sided: true,
+        ..Default::default()
     }
 }

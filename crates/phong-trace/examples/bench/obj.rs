@@ -94,6 +94,7 @@ pub fn load(path: &Path, materials: &HashMap<String, u32>) -> Result<Mesh, Strin
         positions,
         normals,
         uvs: Vec::new(),
+        tangents: Vec::new(),
         triangles,
         triangle_materials: tri_materials,
         shading: ShadingMode::Phong,

@@ -1,0 +1,231 @@
+//! The GPU back end (`--backend gpu`) agrees with the CPU rasterizer: at least 99 % of pixels
+//! within 2/255 in every channel on the golden scenes, the shading-mode examples, the Cornell box
+//! (where the shared assets exist) and any scenes listed in `PHONG_AGREE_SCENES` (the generated
+//! bench scenes), all with shadows off and at 160×120 (lavapipe is slow, CI has two cores); and
+//! with shadows on (shadow maps in both back ends) on the golden scenes and a sphere over a
+//! plane under a spot, a directional and a point light.
+//!
+//! Where no GPU adapter exists these tests print that they were skipped and why; with
+//! `PHONG_REQUIRE_GPU=1` (set by `.ci/run`) they fail instead.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The largest difference, in 8-bit steps, that counts as agreement.
+const TOLERANCE: u8 = 2;
+/// The fraction of pixels that must agree.
+const MIN_AGREEING: f64 = 0.99;
+/// The test image size.
+const SIZE: [&str; 4] = ["--width", "160", "--height", "120"];
+/// What the CLI says where there is no adapter.
+const NO_ADAPTER: &str = "no GPU adapter found";
+
+fn phong(scene: &Path, backend: &str, shadows: &str, out: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_phong"))
+        .arg("render")
+        .arg(scene)
+        .arg("-o")
+        .arg(out)
+        .args(["--backend", backend, "--shadows", shadows, "--quiet"])
+        .args(SIZE)
+        .output()
+        .expect("run phong")
+}
+
+fn require_gpu() -> bool {
+    std::env::var("PHONG_REQUIRE_GPU").as_deref() == Ok("1")
+}
+
+/// The fraction of agreeing pixels, or `None` (after saying so) where no adapter exists.
+fn agreement(scene: &Path, shadows: &str) -> Option<f64> {
+    let dir = tempfile::tempdir().unwrap();
+    let g = phong(scene, "gpu", shadows, &dir.path().join("gpu.png"));
+    let stderr = String::from_utf8_lossy(&g.stderr);
+    if !g.status.success() && stderr.contains(NO_ADAPTER) && !require_gpu() {
+        println!("skipped {}: {}", scene.display(), stderr.trim());
+        return None;
+    }
+    assert!(g.status.success(), "gpu on {}: {stderr}", scene.display());
+    let r = phong(scene, "raster", shadows, &dir.path().join("raster.png"));
+    assert!(
+        r.status.success(),
+        "raster on {}: {}",
+        scene.display(),
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let gi = image::open(dir.path().join("gpu.png")).unwrap().to_rgb8();
+    let ri = image::open(dir.path().join("raster.png"))
+        .unwrap()
+        .to_rgb8();
+    assert_eq!(gi.dimensions(), ri.dimensions());
+    let total = (gi.width() * gi.height()) as usize;
+    let bad = gi
+        .pixels()
+        .zip(ri.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(x, y)| x.abs_diff(y) > TOLERANCE))
+        .count();
+    Some(1.0 - bad as f64 / total as f64)
+}
+
+fn agree(scene: &Path) {
+    agree_with(scene, "off");
+}
+
+fn agree_with(scene: &Path, shadows: &str) {
+    let Some(fraction) = agreement(scene, shadows) else {
+        return;
+    };
+    println!(
+        "{} (shadows {shadows}): {:.4} % of pixels agree",
+        scene.display(),
+        100.0 * fraction
+    );
+    assert!(
+        fraction >= MIN_AGREEING,
+        "{}: only {:.3} % of pixels within {TOLERANCE}/255",
+        scene.display(),
+        100.0 * fraction
+    );
+}
+
+fn workspace() -> PathBuf {
+    common::crate_dir().join("../..")
+}
+
+/// Every golden scene (mirrors and glass are local-only in both back ends).
+#[test]
+fn golden_scenes() {
+    for scene in common::scene_files(&common::tests_dir("golden")) {
+        agree(&scene);
+    }
+}
+
+/// Every golden scene with shadow maps on in both back ends.
+#[test]
+fn golden_scenes_with_shadows() {
+    for scene in common::scene_files(&common::tests_dir("golden")) {
+        agree_with(&scene, "on");
+    }
+}
+
+/// A sphere over a plane under a spot, a directional and a point light: each casts its own
+/// shadow of the sphere onto the plane (meshes casting shadows are in the golden `mesh.toml`).
+#[test]
+fn shadow_rig() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("shadows.toml");
+    std::fs::write(&scene, SHADOW_RIG).unwrap();
+    agree_with(&scene, "on");
+}
+
+/// The scene of [`shadow_rig`].
+const SHADOW_RIG: &str = r#"
+[camera]
+eye = [0.0, 3.0, 6.0]
+target = [0.0, 0.5, 0.0]
+fov = 50.0
+
+[render]
+shadows = true
+
+[material.floor]
+diffuse = [0.8, 0.8, 0.8]
+specular = [0.2, 0.2, 0.2]
+shininess = 20.0
+
+[material.ball]
+diffuse = [0.9, 0.3, 0.2]
+specular = [0.5, 0.5, 0.5]
+shininess = 40.0
+
+[[light]]
+type = "ambient"
+color = [0.1, 0.1, 0.1]
+
+[[light]]
+type = "spot"
+position = [2.0, 4.0, 2.0]
+direction = [-0.4, -1.0, -0.4]
+cutoff = 35.0
+color = [0.6, 0.6, 0.5]
+
+[[light]]
+type = "directional"
+direction = [0.5, -1.0, -0.3]
+color = [0.4, 0.4, 0.5]
+
+[[light]]
+type = "point"
+position = [-2.5, 2.5, 1.0]
+color = [0.5, 0.4, 0.4]
+
+[[object]]
+type = "plane"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 1.0, 0.0]
+material = "floor"
+
+[[object]]
+type = "sphere"
+center = [0.0, 1.0, 0.0]
+radius = 0.8
+material = "ball"
+"#;
+
+/// Flat, Gouraud and Phong shading of the same mesh.
+#[test]
+fn shading_modes() {
+    for mode in ["flat", "gouraud", "phong"] {
+        agree(&workspace().join(format!("examples/scenes/shading-{mode}.toml")));
+    }
+}
+
+/// The Cornell box OBJ with the default rig.
+#[test]
+fn cornell_box() {
+    let p = workspace().join("../shared/assets/mcguire-cornell-box/CornellBox-Original.obj");
+    if !p.exists() {
+        println!("skipped: {} is absent", p.display());
+        return;
+    }
+    agree(&p);
+}
+
+/// Extra scenes from `PHONG_AGREE_SCENES` (`:`-separated), e.g. the generated bench scenes.
+#[test]
+fn listed_scenes() {
+    let Ok(list) = std::env::var("PHONG_AGREE_SCENES") else {
+        println!("no PHONG_AGREE_SCENES given");
+        return;
+    };
+    for p in list.split(':').filter(|s| !s.is_empty()) {
+        agree(Path::new(p));
+    }
+}
+
+/// With no usable adapter (here: asking wgpu for a backend this platform lacks) the CLI fails
+/// in one line that says so and suggests the raster back end.
+#[test]
+fn no_adapter_is_one_clear_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = common::tests_dir("golden").join("lights.toml");
+    let o = Command::new(env!("CARGO_BIN_EXE_phong"))
+        .arg("render")
+        .arg(&scene)
+        .arg("-o")
+        .arg(dir.path().join("x.png"))
+        .args(["--backend", "gpu", "--shadows", "off", "--quiet"])
+        .env("WGPU_BACKEND", "metal")
+        .output()
+        .expect("run phong");
+    assert_eq!(o.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    let ours: Vec<&str> = stderr.lines().filter(|l| l.starts_with("error:")).collect();
+    assert_eq!(ours.len(), 1, "{stderr}");
+    assert!(
+        ours[0].contains(NO_ADAPTER) && ours[0].contains("--backend raster"),
+        "{stderr}"
+    );
+}
