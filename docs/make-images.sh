@@ -16,4 +16,16 @@ fi
 for mode in flat gouraud phong; do
     $phong render "examples/scenes/shading-$mode.toml" --backend raster -o "$out/shading-$mode.png" --quiet
 done
-echo "wrote $(ls "$out" | wc -l) images to $out"
+# A glTF scene: the vehicle of the OpenMaterial validation set, with its own camera.
+vehicle=../shared/assets/openmaterial-validation/objects/vehicle_example.gltf
+if [ -f "$vehicle" ]; then
+    $phong render "$vehicle" --width 640 --height 400 -o "$out/gltf-vehicle.png" --quiet
+fi
+# The lighting passes of the demo scene (the PNG previews of the EXRs; the EXRs add up).
+mkdir -p "$out/passes"
+$phong render --width 320 --height 240 -o "$out/passes/demo.png" --quiet \
+    --passes ambient,diffuse,specular,emission,reflection,transmission
+rm -f "$out"/passes/*.exr
+# The `explain` transcript shown in the README.
+$phong explain --pixel 400,300 > docs/explain-demo-400-300.txt
+echo "wrote $(find "$out" -name '*.png' | wc -l) images under $out"

@@ -107,6 +107,10 @@ pub struct RenderArgs {
     /// emission, ambient, diffuse, specular, reflection, transmission, light:N, normal, depth.
     #[arg(long, value_name = "LIST", value_parser = crate::passes::parse_list)]
     pub passes: Option<crate::passes::PassList>,
+    /// For a .gltf/.glb scene: view from the file's `cameras[N]`, numbered from 0 as the file
+    /// numbers them (default: the first camera a node places, else the model is framed).
+    #[arg(long, value_name = "N")]
+    pub camera: Option<usize>,
 }
 
 /// The default output file of `phong render`.
@@ -121,6 +125,7 @@ impl Default for RenderArgs {
             overrides: Overrides::default(),
             quiet: false,
             passes: None,
+            camera: None,
         }
     }
 }

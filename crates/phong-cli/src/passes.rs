@@ -136,6 +136,12 @@ pub fn path_for(main: &Path, pass: Pass) -> PathBuf {
     main.with_file_name(format!("{stem}.{}.exr", pass.file_name()))
 }
 
+/// Whether `path` names a PNG (case-insensitive extension).
+fn is_png(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"))
+}
+
 /// Refuses a `light:N` beyond the scene's lights (before anything is rendered).
 pub fn check(list: &PassList, scene: &Scene) -> Result<()> {
     let count = scene.lights.len();
@@ -171,6 +177,14 @@ pub fn write_all(
         phong_output::write_image(&path, &image, OutputTransform::Linear)
             .with_context(|| format!("could not write the {} pass", pass.file_name()))?;
         written.push(path);
+        // Beside a PNG main image, a lighting pass also gets an 8-bit preview through the
+        // scene's output transform, to look at (the EXR is the one that adds up).
+        if pass.mask().is_some() && is_png(main) {
+            let preview = path_for(main, pass).with_extension("png");
+            phong_output::write_image(&preview, &image, scene.settings.output)
+                .with_context(|| format!("could not write the {} preview", pass.file_name()))?;
+            written.push(preview);
+        }
     }
     Ok(written)
 }

@@ -13,7 +13,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
     // Refuse a bad output name before any work is done.
     Format::for_path(&args.output)?;
     let limits = setup::limits()?;
-    let mut loaded = setup::load(args.scene.as_deref(), limits)?;
+    let mut loaded = setup::load_viewed(args.scene.as_deref(), limits, args.camera)?;
     setup::apply(&mut loaded.scene, &args.overrides, &limits)?;
     if let Some(list) = &args.passes {
         passes::check(list, &loaded.scene)?;

@@ -50,15 +50,38 @@ fn available_memory_bytes() -> Option<u64> {
 
 /// Loads `path` (or the demo scene when `None`) with `limits`.
 pub fn load(path: Option<&Path>, limits: Limits) -> Result<Loaded> {
-    match path {
-        Some(p) => Ok(phong_scene::load(
-            p,
-            &LoadOptions {
-                limits,
-                ..LoadOptions::default()
-            },
-        )?),
-        None => Ok(phong_scene::demo_scene()),
+    load_viewed(path, limits, None)
+}
+
+/// Loads like [`load`], viewed from `camera` (`--camera N`: the glTF file's `cameras[N]`,
+/// numbered from 0 as the file numbers them) where one is given. Only a `.gltf`/`.glb` scene
+/// has cameras to pick from; an `N` the file does not have is an error naming the file and
+/// how many cameras it has.
+pub fn load_viewed(path: Option<&Path>, limits: Limits, camera: Option<usize>) -> Result<Loaded> {
+    let Some(p) = path else {
+        if let Some(n) = camera {
+            return Err(anyhow!(
+                "--camera {n}: the built-in demo scene has one camera; --camera picks one of a \
+                 .gltf/.glb file's cameras"
+            ));
+        }
+        return Ok(phong_scene::demo_scene());
+    };
+    if let Some(n) = camera {
+        let ext = p.extension().map(|e| e.to_string_lossy().to_lowercase());
+        if !matches!(ext.as_deref(), Some("gltf" | "glb")) {
+            return Err(anyhow!(
+                "--camera {n}: {} is not a .gltf/.glb file; --camera picks one of a glTF \
+                 file's cameras (a TOML scene's view is its [camera])",
+                p.display()
+            ));
+        }
+    }
+    let options = LoadOptions { limits, camera };
+    let loaded = phong_scene::load(p, &options);
+    match camera {
+        Some(n) => loaded.with_context(|| format!("--camera {n}")),
+        None => Ok(loaded?),
     }
 }
 

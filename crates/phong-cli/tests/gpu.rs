@@ -182,6 +182,17 @@ fn shading_modes() {
     }
 }
 
+/// Flat, Gouraud (whose vertices take a light as visible or not) and Phong with shadows on.
+#[test]
+fn shading_modes_with_shadows() {
+    for mode in ["flat", "gouraud", "phong"] {
+        agree_with(
+            &workspace().join(format!("examples/scenes/shading-{mode}.toml")),
+            "on",
+        );
+    }
+}
+
 /// The Cornell box OBJ with the default rig.
 #[test]
 fn cornell_box() {

@@ -227,3 +227,34 @@ fn unknown_pass_is_a_usage_error() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("unknown pass \"glow\""), "{err}");
 }
+
+/// Beside a PNG main image, lighting passes get an 8-bit preview; data passes stay EXR only.
+#[test]
+fn png_main_gets_previews_of_lighting_passes_only() {
+    let dir = tempfile::tempdir().expect("a temp dir");
+    let scene = dir.path().join("scene.toml");
+    std::fs::write(&scene, SCENE).expect("write the scene");
+    let out = dir.path().join("out.png");
+    let o = phong(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--width",
+        "16",
+        "--height",
+        "12",
+        "--passes",
+        "diffuse,depth",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(dir.path().join("out.diffuse.exr").exists());
+    assert!(dir.path().join("out.diffuse.png").exists());
+    assert!(dir.path().join("out.depth.exr").exists());
+    assert!(!dir.path().join("out.depth.png").exists());
+}

@@ -22,7 +22,7 @@ pub enum GpuError {
         reason: String,
     },
     /// The scene asks for something this back end does not draw yet.
-    #[error("the gpu back end does not support {0} yet; use --backend raster (or --shadows off)")]
+    #[error("the gpu back end does not support {0} yet; use --backend raster")]
     Unsupported(String),
     /// The scene does not fit the device (buffer sizes, texture sides).
     #[error("the scene does not fit the GPU: {0}")]

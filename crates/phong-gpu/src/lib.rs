@@ -3,6 +3,8 @@
 //! spheres and planes are exact ray-cast impostors with their own depth; a compute pass then
 //! rebuilds every sample's surface from its primitive id, exactly as the CPU rasterizer does, and
 //! lights it with the WGSL twin of the model's `shade` (`phong_model::gpu_layout::SHADE_WGSL`).
+//! Shadows are the CPU rasterizer's shadow maps (same sizes, bias and PCF), drawn by depth-only
+//! render passes once per scene ([`shadow`]).
 //!
 //! ```no_run
 //! use phong_model::{Renderer, NoProgress, Scene};

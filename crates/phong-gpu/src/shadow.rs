@@ -93,7 +93,7 @@ fn table(plan: &ShadowPlan, lights: usize) -> (Vec<GpuShadowMap>, Vec<(Projectio
                     info: [SHADOW_CUBE, 0, first, 0],
                     ..GpuShadowMap::default()
                 };
-                for proj in faces {
+                for proj in faces.iter() {
                     let index = maps.len() as u32;
                     maps.push(pack(proj, plan.face_size, SHADOW_IN_FACES, face_layer));
                     draws.push((*proj, plan.face_size, draw(index, true, face_layer)));

@@ -206,7 +206,7 @@ pub enum LightPlan {
     /// One map of side [`ShadowPlan::single_size`].
     Single(Projection),
     /// Six faces of side [`ShadowPlan::face_size`], in [`CUBE_AXES`] order.
-    Cube([Projection; 6]),
+    Cube(Box<[Projection; 6]>),
 }
 
 /// Every light's maps and the two map sides.
@@ -243,7 +243,7 @@ impl ShadowPlan {
                 (Kind::Single, Some(b)) => single_map(light, b, znear, single),
                 (Kind::Cube(position), Some(_)) => {
                     let tan_half = 1.0 + 2.0 * EDGE_TEXELS / face as f32;
-                    LightPlan::Cube(CUBE_AXES.map(|f| {
+                    LightPlan::Cube(Box::new(CUBE_AXES.map(|f| {
                         let (s, u) = basis(f);
                         Projection::Persp {
                             eye: *position,
@@ -253,7 +253,7 @@ impl ShadowPlan {
                             tan_half,
                             znear,
                         }
-                    }))
+                    })))
                 }
                 _ => LightPlan::None,
             })

@@ -230,15 +230,16 @@ fn shade(point: SurfacePoint, m: ShadingMaterial, first: u32, count: u32, model:
 // The kept terms under a mask (terms.rs: shade_masked): only the kept light is evaluated, only
 // the kept channels are summed.
 fn shade_masked(point: SurfacePoint, m: ShadingMaterial, first: u32, count: u32, model: u32, mask: GpuTermMask) -> vec3<f32> {
-    var t: Terms;
+    // One call of shade_terms over the kept range (none: emission only): software Vulkan runs
+    // every branch, so a second inlined copy of the light loop would cost every invocation.
     let only = mask.flags.y;
-    if only == ALL_LIGHTS {
-        t = shade_terms(point, m, first, count, model);
-    } else if only < count {
-        t = shade_terms(point, m, first + only, 1u, model);
-    } else {
-        t = Terms(m.emission, vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
+    var start = first;
+    var n = count;
+    if only != ALL_LIGHTS {
+        start = first + only;
+        n = select(0u, 1u, only < count);
     }
+    let t = shade_terms(point, m, start, n, model);
     let bits = mask.flags.x;
     var c = vec3<f32>(0.0);
     if (bits & MASK_EMISSION) != 0u {

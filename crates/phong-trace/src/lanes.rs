@@ -170,6 +170,15 @@ impl<R: Real> V3<R> {
             z: self.x * o.y - self.y * o.x,
         }
     }
+    /// Componentwise sum.
+    #[inline(always)]
+    pub fn add(&self, o: &Self) -> Self {
+        V3 {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
+    }
     /// Componentwise difference.
     #[inline(always)]
     pub fn sub(&self, o: &Self) -> Self {

@@ -1,6 +1,6 @@
 //! Triangle leaves in structure-of-arrays blocks: up to eight triangles, each coordinate of
-//! each precomputed vector in one 256-bit row, so one ray meets a whole leaf in a single
-//! 8-wide Möller–Trumbore (and a packet's group reads one triangle per broadcast).
+//! each vertex in one 256-bit row, so one ray meets a whole leaf in a single 8-wide
+//! watertight triangle test (and a packet's group reads one triangle per broadcast).
 //!
 //! The lanes compute exactly the scalar routine of [`crate::primitives::triangle`], so a ray
 //! gets the same `(t, u, v)` whether its leaf is tested triangle by triangle or all at once.
@@ -11,17 +11,17 @@ use crate::primitives::{triangle, LeafPrim};
 use crate::ray::{Hit, NO_HIT};
 use rayon::prelude::*;
 
-/// Up to eight triangles (`v0`, `e1 = v1 − v0`, `e2 = v2 − v0`) and their ids. Unused lanes
+/// Up to eight triangles (`v0`, `v1`, `v2`) and their ids. Unused lanes
 /// are all zeros (a degenerate triangle no ray hits) with id [`NO_HIT`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C, align(32))]
 pub(crate) struct TriBlock {
     /// `v0` x, y, z.
     pub v0: [F8; 3],
-    /// `e1` x, y, z.
-    pub e1: [F8; 3],
-    /// `e2` x, y, z.
-    pub e2: [F8; 3],
+    /// `v1` x, y, z.
+    pub v1: [F8; 3],
+    /// `v2` x, y, z.
+    pub v2: [F8; 3],
     /// Primitive ids.
     pub id: U8,
 }
@@ -31,22 +31,22 @@ impl TriBlock {
     fn new(tris: impl IntoIterator<Item = LeafPrim>) -> TriBlock {
         let mut b = TriBlock {
             v0: [F8::default(); 3],
-            e1: [F8::default(); 3],
-            e2: [F8::default(); 3],
+            v1: [F8::default(); 3],
+            v2: [F8::default(); 3],
             id: U8([NO_HIT; 8]),
         };
         for (lane, t) in tris.into_iter().enumerate() {
             for a in 0..3 {
                 b.v0[a].0[lane] = t.v0[a];
-                b.e1[a].0[lane] = t.e1[a];
-                b.e2[a].0[lane] = t.e2[a];
+                b.v1[a].0[lane] = t.v1[a];
+                b.v2[a].0[lane] = t.v2[a];
             }
             b.id.0[lane] = t.id;
         }
         b
     }
 
-    /// Triangle `k` broadcast to every lane: `(v0, e1, e2)`.
+    /// Triangle `k` broadcast to every lane: `(v0, v1, v2)`.
     #[inline(always)]
     pub fn splat<V: Lanes8>(&self, k: usize) -> (V3<V>, V3<V>, V3<V>) {
         let s = |r: &[F8; 3]| V3 {
@@ -54,7 +54,7 @@ impl TriBlock {
             y: V::splat(r[1].0[k]),
             z: V::splat(r[2].0[k]),
         };
-        (s(&self.v0), s(&self.e1), s(&self.e2))
+        (s(&self.v0), s(&self.v1), s(&self.v2))
     }
 
     /// All eight triangles against one ray (its origin and direction in every lane).
@@ -65,7 +65,7 @@ impl TriBlock {
             y: V::load(&r[1]),
             z: V::load(&r[2]),
         };
-        triangle(o, d, &load(&self.v0), &load(&self.e1), &load(&self.e2))
+        triangle(o, d, &load(&self.v0), &load(&self.v1), &load(&self.v2))
     }
 }
 

@@ -15,9 +15,9 @@
 //!
 //! - Primary rays: `camera.rays(w, h).direction(x + 0.5, y + 0.5)` for one sample; for
 //!   `n > 1` one jittered sample per cell of an `a × b` grid ([`sampling`]), averaged.
-//! - Closest hit with `t > tmin`; triangles by Möller–Trumbore (edges precomputed), spheres by
-//!   the stable quadratic, planes analytically. Mesh normals are interpolated where the mesh
-//!   has them ([`surface`]).
+//! - Closest hit with `t > tmin`; triangles by a watertight edge test (no ray slips through
+//!   an edge two triangles share), spheres by the stable quadratic, planes analytically. Mesh
+//!   normals are interpolated where the mesh has them ([`surface`]).
 //! - Local shading is `phong_model::shade`, whose visibility callback answers from shadow rays
 //!   (packets cast ahead for the lights it will ask about, else a single ray): origin
 //!   `p + eps·n_f` with `eps = 1e-4·max(1, max|p|)` and `n_f` the geometric normal on the

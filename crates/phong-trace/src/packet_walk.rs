@@ -29,10 +29,10 @@ fn splat_ray<V: Lanes8>(r: &Ray) -> SplatRay<V> {
 fn prim_lanes<V: Lanes8>(accel: &Accel, p: &LeafPrim, l: &Lanes<V>) -> (V::Mask, V, V, V) {
     let zero = V::splat(0.0);
     if p.id < accel.tri_count {
-        let (v0, e1, e2) = (V3::splat(p.v0), V3::splat(p.e1), V3::splat(p.e2));
-        triangle(&l.o, &l.d, &v0, &e1, &e2)
+        let (v0, v1, v2) = (V3::splat(p.v0), V3::splat(p.v1), V3::splat(p.v2));
+        triangle(&l.o, &l.d, &v0, &v1, &v2)
     } else {
-        let (real, t) = sphere(&l.o, &l.d, &V3::splat(p.v0), V::splat(p.e1[0]), l.tmin);
+        let (real, t) = sphere(&l.o, &l.d, &V3::splat(p.v0), V::splat(p.v1[0]), l.tmin);
         (real, t, zero, zero)
     }
 }
@@ -87,8 +87,8 @@ pub(crate) fn closest<V: Lanes8>(accel: &Accel, pk: &mut RayPacket) {
                 } else {
                     let l = lanes::<V>(&pk.groups[g]);
                     for k in 0..count {
-                        let (v0, e1, e2) = block.splat::<V>(k);
-                        let (inside, t, u, v) = triangle(&l.o, &l.d, &v0, &e1, &e2);
+                        let (v0, v1, v2) = block.splat::<V>(k);
+                        let (inside, t, u, v) = triangle(&l.o, &l.d, &v0, &v1, &v2);
                         let m = V::mask_from_bits(gb) & inside;
                         update(&mut pk.groups[g], &l, m, t, u, v, block.id.0[k]);
                     }
@@ -182,8 +182,8 @@ pub(crate) fn any<V: Lanes8>(accel: &Accel, pk: &RayPacket) -> Mask {
                 } else {
                     let l = lanes::<V>(&pk.groups[g]);
                     for k in 0..count {
-                        let (v0, e1, e2) = block.splat::<V>(k);
-                        let (inside, t, ..) = triangle(&l.o, &l.d, &v0, &e1, &e2);
+                        let (v0, v1, v2) = block.splat::<V>(k);
+                        let (inside, t, ..) = triangle(&l.o, &l.d, &v0, &v1, &v2);
                         occlude(g, V::mask_from_bits(gb) & inside, t, &l, &mut done);
                     }
                 }

@@ -1,25 +1,30 @@
 //! The primitives as the traversal stores them, and their intersection routines, written once
 //! over [`Real`] so one ray and eight rays compute bit-identical parameters.
 //!
-//! - Triangles: Möller–Trumbore with the edges precomputed (`v0`, `e1 = v1 − v0`,
-//!   `e2 = v2 − v0`), no back-face culling.
+//! - Triangles: the watertight edge test of Embree's robust (Plücker) intersector on the three
+//!   stored vertices, no back-face culling. Each edge's function is computed from that edge's
+//!   two ends alone, `d·((p − q) × (p + q))`, which is exactly the negative for the neighbour
+//!   that walks the edge the other way (`q − p` is exactly `−(p − q)`, `q + p` is `p + q`), so
+//!   a ray through a shared edge is inside one of the two triangles (both where it is exactly
+//!   0) and never slips between them, as Möller–Trumbore's per-triangle rounding let it.
 //! - Spheres: the numerically stable quadratic of *Ray Tracing Gems* ch. 7 (the discriminant
 //!   from the distance of the centre to the ray, the two roots from `q` without cancellation).
 //! - Planes: `t = ((p₀ − o)·n) / (d·n)`; they are infinite, so they stay outside the BVH.
 
 use crate::lanes::{Real, V3};
 
-/// One primitive of a BVH leaf, in leaf order: a triangle (`v0`, `e1`, `e2`) or, for an id at
-/// or above the triangle count, a sphere (`v0` = centre, `e1[0]` = radius²).
+/// One primitive of a BVH leaf, in leaf order: a triangle (`v0`, `v1`, `v2`, the mesh's own
+/// vertices, so triangles that share an edge store its ends bit for bit alike) or, for an id
+/// at or above the triangle count, a sphere (`v0` = centre, `v1[0]` = radius²).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[repr(C)]
 pub(crate) struct LeafPrim {
     /// The first vertex, or the sphere's centre.
     pub v0: [f32; 3],
-    /// `v1 − v0`, or `[r², 0, 0]` for a sphere.
-    pub e1: [f32; 3],
-    /// `v2 − v0` (unused for a sphere).
-    pub e2: [f32; 3],
+    /// The second vertex, or `[r², 0, 0]` for a sphere.
+    pub v1: [f32; 3],
+    /// The third vertex (unused for a sphere).
+    pub v2: [f32; 3],
     /// The global primitive id.
     pub id: u32,
 }
@@ -29,8 +34,8 @@ impl LeafPrim {
     pub fn triangle(id: u32, a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> Self {
         LeafPrim {
             v0: a,
-            e1: [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
-            e2: [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+            v1: b,
+            v2: c,
             id,
         }
     }
@@ -39,8 +44,8 @@ impl LeafPrim {
     pub fn sphere(id: u32, center: [f32; 3], radius: f32) -> Self {
         LeafPrim {
             v0: center,
-            e1: [radius * radius, 0.0, 0.0],
-            e2: [0.0; 3],
+            v1: [radius * radius, 0.0, 0.0],
+            v2: [0.0; 3],
             id,
         }
     }
@@ -57,30 +62,39 @@ pub(crate) struct PlaneData {
     pub id: u32,
 }
 
-/// Möller–Trumbore: `(inside, t, u, v)`. `inside` says the ray's line crosses the triangle
-/// (`u, v ≥ 0`, `u + v ≤ 1`; false for a ray parallel to it); the caller checks `t` against
-/// its interval. Every operation is exactly rounded and in a fixed order.
+/// The watertight triangle test: `(inside, t, u, v)`, `u` and `v` the barycentric weights of
+/// `p1` and `p2`. `inside` says the ray's line crosses the triangle or its border (every edge
+/// function ≥ 0, or every one ≤ 0; false for a ray parallel to it and for a degenerate
+/// triangle); the caller checks `t` against its interval. With `A, B, C` the vertices
+/// relative to the origin, the edge functions are `W = d·((B − C) × (B + C)) = 2 d·(B × C)`
+/// (the weight of `p0`), `U` of edge `C A` and `V` of edge `A B`; they sum to `2 d·N`,
+/// `N = (b − a) × (c − a)`, so `u = U/S`, `v = V/S` and `t = (A·N)/(d·N) = 2 A·N / S`. Every
+/// operation is exactly rounded and in a fixed order.
 #[inline(always)]
 pub(crate) fn triangle<R: Real>(
     o: &V3<R>,
     d: &V3<R>,
-    v0: &V3<R>,
-    e1: &V3<R>,
-    e2: &V3<R>,
+    p0: &V3<R>,
+    p1: &V3<R>,
+    p2: &V3<R>,
 ) -> (R::Mask, R, R, R) {
     let zero = R::splat(0.0);
-    let one = R::splat(1.0);
-    let p = d.cross(e2);
-    let det = e1.dot(&p);
-    // det = 0 gives inv = ±∞ and u = ±∞ or NaN, which the range tests below reject.
-    let inv = one / det;
-    let s = o.sub(v0);
-    let u = s.dot(&p) * inv;
-    let q = s.cross(e1);
-    let v = d.dot(&q) * inv;
-    let t = e2.dot(&q) * inv;
-    let inside = u.ge(zero) & u.le(one) & v.ge(zero) & (u + v).le(one);
-    (inside, t, u, v)
+    let two = R::splat(2.0);
+    let a = p0.sub(o);
+    let b = p1.sub(o);
+    let c = p2.sub(o);
+    let (ca, ab, bc) = (c.sub(&a), a.sub(&b), b.sub(&c));
+    let u = d.dot(&ca.cross(&c.add(&a)));
+    let v = d.dot(&ab.cross(&a.add(&b)));
+    let w = d.dot(&bc.cross(&b.add(&c)));
+    let sum = u + v + w;
+    let front = u.ge(zero) & v.ge(zero) & w.ge(zero);
+    let back = u.le(zero) & v.le(zero) & w.le(zero);
+    let inside = (front | back) & (sum.gt(zero) | sum.lt(zero));
+    // (b − a) × (c − a) = (c − a) × (a − b).
+    let n = ca.cross(&ab);
+    let inv = R::splat(1.0) / sum;
+    (inside, two * a.dot(&n) * inv, u * inv, v * inv)
 }
 
 /// The stable ray–sphere test: `(real, t)`, `t` the nearer root above `tmin` (else the
@@ -129,8 +143,8 @@ mod tests {
             &v(0.25, 0.5, 0.0),
             &v(0.0, 0.0, -1.0),
             &v(0.0, 0.0, -2.0),
-            &v(1.0, 0.0, 0.0),
-            &v(0.0, 1.0, 0.0),
+            &v(1.0, 0.0, -2.0),
+            &v(0.0, 1.0, -2.0),
         );
         assert!(inside);
         assert_eq!((t, u, w), (2.0, 0.25, 0.5));
@@ -143,10 +157,39 @@ mod tests {
             &v(0.75, 0.75, 0.0),
             &v(0.0, 0.0, -1.0),
             &v(0.0, 0.0, -2.0),
-            &v(1.0, 0.0, 0.0),
-            &v(0.0, 1.0, 0.0),
+            &v(1.0, 0.0, -2.0),
+            &v(0.0, 1.0, -2.0),
         );
         assert!(!inside);
+    }
+
+    /// Rays through points of the diagonal a quad's two triangles share (the world vertices
+    /// of `plane_pointlight.gltf`, seen from its framing camera and two other eyes) are inside
+    /// at least one of them; Möller–Trumbore rejected both halves for some of them.
+    #[test]
+    fn shared_edge_is_inside_one_triangle() {
+        const RAYS: usize = 1000;
+        // The quad ±3 at z ≈ 0 after the file's rotation; its diagonal runs from a to c.
+        let a = v(-3.0, 3.0000005, -3.5762787e-7);
+        let b = v(3.0, 3.0000005, -3.5762787e-7);
+        let c = v(3.0, -3.0000005, 3.5762787e-7);
+        let d = v(-3.0, -3.0000005, 3.5762787e-7);
+        let eyes = [
+            v(0.0, 0.0, -7.604774),
+            v(0.37, -0.61, -5.3),
+            v(-2.9, 1.3, -11.7),
+        ];
+        let mut misses = 0;
+        for o in &eyes {
+            for k in 1..RAYS {
+                let p = a.add_scaled(&c.sub(&a), k as f32 / RAYS as f32);
+                let dir = p.sub(o);
+                let (first, ..) = triangle(o, &dir, &a, &b, &c);
+                let (second, ..) = triangle(o, &dir, &a, &c, &d);
+                misses += usize::from(!first && !second);
+            }
+        }
+        assert_eq!(misses, 0);
     }
 
     /// From 5 units in front of a unit sphere the roots are 4 and 6; from its centre the

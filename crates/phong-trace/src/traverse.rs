@@ -243,10 +243,10 @@ pub(crate) fn prim_hit(
     tmin: f32,
 ) -> Option<(f32, f32, f32)> {
     if p.id < accel.tri_count {
-        let (inside, t, u, v) = triangle(o, d, &v3(p.v0), &v3(p.e1), &v3(p.e2));
+        let (inside, t, u, v) = triangle(o, d, &v3(p.v0), &v3(p.v1), &v3(p.v2));
         inside.then_some((t, u, v))
     } else {
-        let (real, t) = sphere(o, d, &v3(p.v0), p.e1[0], tmin);
+        let (real, t) = sphere(o, d, &v3(p.v0), p.v1[0], tmin);
         real.then_some((t, 0.0, 0.0))
     }
 }

@@ -19,7 +19,7 @@ fn scene_light(j: u32) -> GpuLight {
 }
 
 // Set while a Gouraud vertex is lit: the CPU raster's vertex colours take a light as visible
-// or not (V_j ≥ ½), where a pixel's lookup is filtered.
+// or not (V_j ≥ ½), where a pixel's lookup is filtered. (Per invocation, so it cannot race.)
 var<private> binary_shadows: bool = false;
 
 // shade.wgsl's hook: V_j, from the shadow maps when shadows are on (shadow_lookup.wgsl).
@@ -102,20 +102,6 @@ fn lit(p: SurfacePoint, m: ShadingMaterial) -> vec3<f32> {
     return shade_masked(p, m, 0u, frame.counts.w, frame.settings.x, mask);
 }
 
-// Gouraud: the model at vertex k, with the vertex's own view vector (phong-raster's gouraud.rs),
-// under the frame's term mask (the colour stands for the camera ray's first hit).
-fn vertex_color(k: u32, info: u32) -> vec3<f32> {
-    let vx = vertices[k];
-    let p = vx.position.xyz;
-    let view = normalize_or(frame.eye.xyz - p, vec3<f32>(0.0, 0.0, 1.0));
-    let n = normalize_or(vx.normal.xyz, view);
-    let point = SurfacePoint(p, n, view, (info & TRI_TWO_SIDED) != 0u);
-    binary_shadows = true;
-    let c = lit(point, material_of(info, vec2<f32>(vx.position.w, vx.normal.w)));
-    binary_shadows = false;
-    return c;
-}
-
 // Möller–Trumbore as surface.rs's ray_triangle: (t, u, v), or w = 0 for a parallel ray.
 fn ray_triangle(o: vec3<f32>, d: vec3<f32>, p0: vec3<f32>, p1: vec3<f32>, p2: vec3<f32>) -> vec4<f32> {
     let e1 = p1 - p0;
@@ -134,7 +120,20 @@ fn ray_triangle(o: vec3<f32>, d: vec3<f32>, p0: vec3<f32>, p1: vec3<f32>, p2: ve
     return vec4<f32>(t, u, v, 1.0);
 }
 
-fn triangle_color(t: u32, eye: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
+// What a sample shows, before lighting: the point, the material's info word and uv, and for
+// a Gouraud triangle its corners and barycentric weights (the model is then evaluated at the
+// three vertices instead of at the point).
+struct Surface {
+    point: SurfacePoint,
+    info: u32,
+    uv: vec2<f32>,
+    gouraud: bool,
+    corners: vec3<u32>,
+    weights: vec3<f32>,
+}
+
+// The surface of triangle t on the ray from eye along d (surface.rs).
+fn triangle_surface(t: u32, eye: vec3<f32>, d: vec3<f32>) -> Surface {
     let tri = triangles[t].indices;
     let v0 = vertices[tri.x];
     let v1 = vertices[tri.y];
@@ -154,9 +153,6 @@ fn triangle_color(t: u32, eye: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let w = 1.0 - u - v;
     let info = tri.w;
     let mode = info >> TRI_MODE_SHIFT;
-    if mode == MODE_GOURAUD {
-        return vertex_color(tri.x, info) * w + vertex_color(tri.y, info) * u + vertex_color(tri.z, info) * v;
-    }
     let face = normalize_or(cross(p1 - p0, p2 - p0), -d);
     var normal = face;
     if mode == MODE_PHONG {
@@ -167,10 +163,38 @@ fn triangle_color(t: u32, eye: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let uv2 = vec2<f32>(v2.position.w, v2.normal.w);
     let uv = uv0 * w + uv1 * u + uv2 * v;
     let point = SurfacePoint(position, normal, -d, (info & TRI_TWO_SIDED) != 0u);
-    return lit(point, material_of(info, uv));
+    return Surface(point, info, uv, mode == MODE_GOURAUD, tri.xyz, vec3<f32>(w, u, v));
 }
 
-// The colour of sample (i, j) showing primitive `id`.
+// The surface of primitive id − 1 = k (not a triangle: a sphere or a plane).
+fn shape_surface(k: u32, eye: vec3<f32>, d: vec3<f32>) -> Surface {
+    let n_tri = frame.counts.x;
+    let n_sph = frame.counts.y;
+    var point: SurfacePoint;
+    var material: u32;
+    if k < n_tri + n_sph {
+        let s = spheres[k - n_tri];
+        let c = s.center_radius.xyz;
+        let r = s.center_radius.w;
+        let t = ray_sphere(eye, d, c, r * r);
+        let p = eye + t * d;
+        point = SurfacePoint(p, normalize_or(p - c, -d), -d, s.info.y != 0u);
+        material = s.info.x;
+    } else {
+        let pl = planes[k - n_tri - n_sph];
+        let n = pl.normal.xyz;
+        let t = dot(pl.point.xyz - eye, n) / dot(d, n);
+        point = SurfacePoint(eye + t * d, n, -d, pl.info.y != 0u);
+        material = pl.info.x;
+    }
+    // An untextured info word: only the material index.
+    return Surface(point, material & TRI_MATERIAL_MASK, vec2<f32>(0.0), false, vec3<u32>(0u), vec3<f32>(1.0, 0.0, 0.0));
+}
+
+// The colour of sample (i, j) showing primitive `id`. The model is written out once, in a loop
+// of one evaluation (the point) or three (a Gouraud triangle's vertices, each with its own view
+// vector, as phong-raster's gouraud.rs): software Vulkan (lavapipe) runs every branch of a
+// shader for every invocation, so each extra inlined copy of the model costs every pixel.
 fn sample_color(id: u32, i: u32, j: u32) -> vec3<f32> {
     if id == NO_PRIMITIVE {
         if (frame.mask.x & MASK_EMISSION) != 0u {
@@ -181,25 +205,35 @@ fn sample_color(id: u32, i: u32, j: u32) -> vec3<f32> {
     let eye = frame.eye.xyz;
     let d = sample_ray(i, j);
     let k = id - 1u;
-    let n_tri = frame.counts.x;
-    let n_sph = frame.counts.y;
-    if k < n_tri {
-        return triangle_color(k, eye, d);
+    var s: Surface;
+    if k < frame.counts.x {
+        s = triangle_surface(k, eye, d);
+    } else {
+        s = shape_surface(k, eye, d);
     }
-    if k < n_tri + n_sph {
-        let s = spheres[k - n_tri];
-        let c = s.center_radius.xyz;
-        let r = s.center_radius.w;
-        let t = ray_sphere(eye, d, c, r * r);
-        let p = eye + t * d;
-        let point = SurfacePoint(p, normalize_or(p - c, -d), -d, s.info.y != 0u);
-        return lit(point, untextured(materials[s.info.x]));
+    let evaluations = select(1u, 3u, s.gouraud);
+    var c = vec3<f32>(0.0);
+    for (var e = 0u; e < evaluations; e++) {
+        var point = s.point;
+        var uv = s.uv;
+        var weight = 1.0;
+        if s.gouraud {
+            let vx = vertices[s.corners[e]];
+            let p = vx.position.xyz;
+            let view = normalize_or(eye - p, vec3<f32>(0.0, 0.0, 1.0));
+            point = SurfacePoint(p, normalize_or(vx.normal.xyz, view), view, s.point.two_sided);
+            uv = vec2<f32>(vx.position.w, vx.normal.w);
+            weight = s.weights[e];
+        }
+        binary_shadows = s.gouraud;
+        let color = lit(point, material_of(s.info, uv));
+        if s.gouraud {
+            c += color * weight;
+        } else {
+            c = color;
+        }
     }
-    let pl = planes[k - n_tri - n_sph];
-    let n = pl.normal.xyz;
-    let t = dot(pl.point.xyz - eye, n) / dot(d, n);
-    let point = SurfacePoint(eye + t * d, n, -d, pl.info.y != 0u);
-    return lit(point, untextured(materials[pl.info.x]));
+    return c;
 }
 
 @compute @workgroup_size(WORKGROUP, WORKGROUP, 1)

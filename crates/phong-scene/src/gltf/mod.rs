@@ -262,11 +262,14 @@ fn pick_camera(
 ) -> Result<Option<(Camera, Option<f32>)>, String> {
     let cameras: Vec<gltf::Camera<'_>> = document.cameras().collect();
     if let Some(n) = wanted {
-        if n >= cameras.len() {
-            return Err(format!(
-                "has {} cameras; camera {n} does not exist (they are numbered from 0)",
-                cameras.len()
-            ));
+        let count = cameras.len();
+        if n >= count {
+            let numbered = match count {
+                0 => "has no cameras".to_owned(),
+                1 => "has 1 camera, numbered 0".to_owned(),
+                _ => format!("has {count} cameras, numbered 0 to {}", count - 1),
+            };
+            return Err(format!("{numbered}; camera {n} does not exist"));
         }
         let Some((_, _, world)) = instances.cameras.iter().find(|(c, _, _)| *c == n) else {
             return Err(format!("camera {n} is placed by no node of the scene"));
