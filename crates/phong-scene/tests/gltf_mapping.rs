@@ -153,3 +153,22 @@ fn double_sided_primitives_get_a_two_sided_mesh() {
         .collect();
     assert_eq!(sides, vec![(false, vec!["one"]), (true, vec!["two"])]);
 }
+
+/// A base colour texture whose image file is missing is an error naming the file, the material
+/// and the image (as a missing texture of a TOML scene or an MTL is), not a silent fallback.
+#[test]
+fn a_missing_texture_image_is_an_error() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let members = r#""images":[{"uri":"no-such-image.png"}],"textures":[{"source":0}],"#;
+    let material =
+        r#"[{"name":"painted","pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}]"#;
+    let json = gltf_build::triangle_file(material, members);
+    let path = gltf_build::write(dir.path(), "missing.gltf", &json);
+    let err = match load(&path, &LoadOptions::default()) {
+        Ok(_) => panic!("a missing texture must not load"),
+        Err(e) => e.to_string(),
+    };
+    assert!(err.contains("missing.gltf"), "{err}");
+    assert!(err.contains("painted"), "{err}");
+    assert!(err.contains("no-such-image.png"), "{err}");
+}

@@ -117,13 +117,14 @@ fn times_occlusion(base: &Texture, ao: &Texture, strength: f32) -> Arc<Texture> 
     Arc::new(Texture::new(w, h, texels))
 }
 
-/// One glTF material as a Phong material and its coordinate plan; texture problems are
-/// warnings (the material goes on without that map).
+/// One glTF material as a Phong material and its coordinate plan. A texture that cannot be read
+/// or decoded is an error naming the material and the map, as a missing texture of a TOML scene
+/// or an MTL file is (a render without it would silently be a different picture).
 pub(crate) fn convert(
     m: &gltf::Material<'_>,
     images: &mut Images<'_>,
     warnings: &mut Vec<String>,
-) -> (Material, UvPlan) {
+) -> Result<(Material, UvPlan), String> {
     let index = m.index().map_or("default".to_owned(), |i| i.to_string());
     let name = m
         .name()
@@ -157,6 +158,7 @@ pub(crate) fn convert(
     } else if let Some(o) = m.occlusion_texture() {
         plan.set = o.tex_coord();
     }
+    let mut failure: Option<String> = None;
     let mut load = |what: &str, set: u32, t: gltf::Texture<'_>, enc: Encoding| {
         if set != plan.set {
             warnings.push(format!(
@@ -168,7 +170,7 @@ pub(crate) fn convert(
         match images.get(&t, enc) {
             Ok(t) => Some(t),
             Err(e) => {
-                warnings.push(format!("{name}: its {what} is left out: {e}"));
+                failure.get_or_insert_with(|| format!("material `{name}`: its {what}: {e}"));
                 None
             }
         }
@@ -212,6 +214,9 @@ pub(crate) fn convert(
         )
         .map(|t| (t, strength))
     });
+    if let Some(e) = failure {
+        return Err(e);
+    }
     if pbr.metallic_roughness_texture().is_some() {
         warnings.push(format!(
             "{name}: its metallicRoughnessTexture is not mapped (phong uses the factors)"
@@ -232,5 +237,5 @@ pub(crate) fn convert(
         (None, Some((ao, s))) => Some(mapped(&ao, |v| Vec3::splat(1.0 + s * (v.x - 1.0)))),
         (None, None) => None,
     };
-    (out, plan)
+    Ok((out, plan))
 }

@@ -178,7 +178,7 @@ fn parse(
     for m in document.materials() {
         sided.push(m.double_sided());
         if options.materials {
-            let (mat, plan) = material::convert(&m, &mut images, &mut notes);
+            let (mat, plan) = material::convert(&m, &mut images, &mut notes)?;
             plans.push(plan);
             materials.push(mat);
         } else {
