@@ -240,3 +240,46 @@ fn no_adapter_is_one_clear_line() {
         "{stderr}"
     );
 }
+
+/// `phong explain --backend gpu` reports the value the GPU back end wrote at that pixel (its own
+/// PNG of the same scene and size), and the traced explanation is within the agreement
+/// tolerance of it.
+#[test]
+fn explain_reports_the_gpu_pixel() {
+    let scene = workspace().join("crates/phong-cli/tests/golden/lights.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("gpu.png");
+    let g = phong(&scene, "gpu", "off", &png);
+    let stderr = String::from_utf8_lossy(&g.stderr);
+    if !g.status.success() && stderr.contains(NO_ADAPTER) && !require_gpu() {
+        println!("skipped: {}", stderr.trim());
+        return;
+    }
+    assert!(g.status.success(), "gpu render: {stderr}");
+    let image = image::open(&png).unwrap().to_rgb8();
+    for (x, y) in [(80, 60), (40, 90), (120, 30), (10, 110)] {
+        let o = Command::new(env!("CARGO_BIN_EXE_phong"))
+            .arg("explain")
+            .arg(&scene)
+            .args(["--pixel", &format!("{x},{y}"), "--json"])
+            .args(["--backend", "gpu", "--shadows", "off"])
+            .args(SIZE)
+            .output()
+            .expect("run phong explain");
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let e: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+        assert_eq!(e["backend_value"]["backend"], "gpu");
+        let rgb = |v: &serde_json::Value| -> [u8; 3] {
+            let a = v.as_array().expect("an [r, g, b] array");
+            [0, 1, 2].map(|i| a[i].as_u64().expect("a byte") as u8)
+        };
+        let wrote = rgb(&e["backend_value"]["rgb8"]);
+        assert_eq!(wrote, image.get_pixel(x, y).0, "gpu PNG at ({x}, {y})");
+        let traced = rgb(&e["final_rgb8"]);
+        let close = wrote
+            .iter()
+            .zip(traced)
+            .all(|(a, b)| a.abs_diff(b) <= TOLERANCE);
+        assert!(close, "traced {traced:?} vs gpu {wrote:?} at ({x}, {y})");
+    }
+}
