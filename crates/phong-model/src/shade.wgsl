@@ -256,3 +256,27 @@ fn shade_masked(point: SurfacePoint, m: ShadingMaterial, first: u32, count: u32,
     }
     return c;
 }
+
+// The normal-mapped shading normal (normal_map.rs: perturb_normal): the texel s encodes
+// t = 2s − 1, x and y scaled by `scale`; the result is normalize(t.x·T + t.y·B + t.z·N) with T
+// the tangent made orthogonal to n and B = w·(n × T). A degenerate frame or result keeps n.
+fn perturb_normal(n: vec3<f32>, tangent: vec4<f32>, s: vec3<f32>, scale: f32) -> vec3<f32> {
+    let g = tangent.xyz - n * dot(n, tangent.xyz);
+    let gl = length(g);
+    if !(gl > 0.0) || gl != gl || gl > 3.4e38 {
+        return n;
+    }
+    let t = g / gl;
+    var handedness = 1.0;
+    if tangent.w < 0.0 {
+        handedness = -1.0;
+    }
+    let b = cross(n, t) * handedness;
+    let m = s * 2.0 - vec3<f32>(1.0);
+    let r = t * (m.x * scale) + b * (m.y * scale) + n * m.z;
+    let rl = length(r);
+    if !(rl > 0.0) || rl != rl || rl > 3.4e38 {
+        return n;
+    }
+    return r / rl;
+}

@@ -6,7 +6,7 @@
 //! triangles first, then spheres, then planes; 0 is "nothing here".
 
 use crate::closed::{components, Component};
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use phong_model::{
     Material, Object, Plane, RenderError, Scene, ShadingMaterial, ShadingMode, Sphere,
 };
@@ -28,6 +28,8 @@ pub struct MeshInfo {
     pub two_sided: bool,
     /// Whether the mesh has texture coordinates.
     pub has_uvs: bool,
+    /// Whether the mesh has tangents (a normal map needs them, and texture coordinates).
+    pub has_tangents: bool,
     /// The first global triangle index of the mesh.
     pub first_triangle: u32,
     /// For Gouraud meshes: the vertex-colour slot of each corner of each triangle (local index).
@@ -38,7 +40,8 @@ pub struct MeshInfo {
 pub const INFO_MATERIAL_MASK: u32 = (1 << 27) - 1;
 /// Set for a triangle of a two-sided mesh.
 pub const INFO_TWO_SIDED: u32 = 1 << 27;
-/// Set where the material has maps and the mesh texture coordinates (the lane needs a lookup).
+/// Set where the material has maps (colour maps or a normal map) and the mesh texture
+/// coordinates: the lane needs a per-sample lookup.
 pub const INFO_TEXTURED: u32 = 1 << 28;
 /// Where the shading mode sits: 0 Phong, 1 flat, 2 Gouraud.
 pub const INFO_MODE_SHIFT: u32 = 29;
@@ -95,6 +98,8 @@ pub struct SceneData {
     pub normals: Vec<Vec3>,
     /// Texture coordinates aligned with `positions` (zero for meshes without them).
     pub uvs: Vec<Vec2>,
+    /// Tangents (xyz, handedness in w) aligned with `positions` (zero for meshes without).
+    pub tangents: Vec<Vec4>,
     /// Every triangle, as global vertex indices.
     pub triangles: Vec<[u32; 3]>,
     /// The material of each triangle.
@@ -112,7 +117,8 @@ pub struct SceneData {
     pub spheres: Vec<Sphere>,
     /// The planes, in scene order.
     pub planes: Vec<Plane>,
-    /// Whether each material has texture maps.
+    /// Whether each material needs a per-sample lookup: colour maps or a normal map
+    /// ([`needs_lookup`]).
     pub textured: Vec<bool>,
     /// Each material's coefficients without its maps.
     pub shading_materials: Vec<ShadingMaterial>,
@@ -145,7 +151,7 @@ impl SceneData {
     /// Prepares `scene`, checking every index so that rendering never reads out of bounds.
     pub fn new(scene: Arc<Scene>) -> Result<SceneData, RenderError> {
         let mut d = SceneData {
-            textured: scene.materials.iter().map(Material::has_maps).collect(),
+            textured: scene.materials.iter().map(needs_lookup).collect(),
             shading_materials: scene.materials.iter().map(Material::untextured).collect(),
             ..SceneData::default()
         };
@@ -198,6 +204,12 @@ impl SceneData {
                 m.uvs.len()
             )));
         }
+        if m.has_tangents() && m.tangents.len() != n {
+            return Err(invalid(format!(
+                "mesh {name}: {} tangents for {n} vertices",
+                m.tangents.len()
+            )));
+        }
         if m.triangle_materials.len() != m.triangles.len() {
             return Err(invalid(format!(
                 "mesh {name}: materials do not match its triangles"
@@ -215,6 +227,7 @@ impl SceneData {
             shading,
             two_sided: m.two_sided,
             has_uvs: m.has_uvs(),
+            has_tangents: m.has_tangents(),
             first_triangle: self.triangles.len() as u32,
             gouraud_corners: Vec::new(),
         };
@@ -234,7 +247,7 @@ impl SceneData {
                 ShadingMode::Flat => MODE_FLAT,
                 ShadingMode::Gouraud => MODE_GOURAUD,
             };
-            let textured = m.has_uvs() && scene.materials[mat as usize].has_maps();
+            let textured = m.has_uvs() && needs_lookup(&scene.materials[mat as usize]);
             let tri_info = mat
                 | (mode << INFO_MODE_SHIFT)
                 | if m.two_sided { INFO_TWO_SIDED } else { 0 }
@@ -277,6 +290,11 @@ impl SceneData {
         } else {
             self.uvs.resize(base + n, Vec2::ZERO);
         }
+        if m.has_tangents() {
+            self.tangents.extend_from_slice(&m.tangents);
+        } else {
+            self.tangents.resize(base + n, Vec4::ZERO);
+        }
         self.meshes.push(info);
         Ok(())
     }
@@ -292,7 +310,7 @@ impl SceneData {
                 .materials
                 .iter()
                 .zip(&self.textured)
-                .all(|(m, &t)| m.has_maps() == t);
+                .all(|(m, &t)| needs_lookup(m) == t);
         if !same_maps || scene.objects != old.objects {
             return false;
         }
@@ -330,6 +348,12 @@ impl SceneData {
             i => Some(Primitive::Plane(i - 1 - t - s)),
         }
     }
+}
+
+/// Whether a material needs a per-sample lookup at the texture coordinate: it has colour maps
+/// or a normal map.
+pub fn needs_lookup(m: &Material) -> bool {
+    m.has_maps() || m.normal_map.is_some()
 }
 
 /// The shading record of triangle `tri` (local vertex indices, checked) of mesh `m`.

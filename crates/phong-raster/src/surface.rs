@@ -5,8 +5,16 @@
 //! For a triangle the ray's barycentric coordinates (Möller–Trumbore) interpolate normals,
 //! texture coordinates and Gouraud colours, which is perspective-correct by construction.
 //! `Flat` meshes use the face normal; `Gouraud` ones the colours computed at their vertices.
+//!
+//! Normal maps ([`phong_model::NormalMap`]) apply where the mesh has tangents and texture
+//! coordinates, as in the tracer: the tangent is interpolated like the normal (the first
+//! corner's handedness stands for the triangle) and [`phong_model::perturb_normal`] tilts the
+//! interpolated normal — or, for `Flat` meshes (and meshes without normals), the face normal,
+//! which is what the tracer perturbs for a mesh without normals. `Gouraud` meshes ignore
+//! normal maps: they are lit at the vertices, where a per-pixel map has no meaning (as in
+//! fixed-function GL).
 
-use crate::scene_data::{Primitive, SceneData};
+use crate::scene_data::{MeshInfo, Primitive, SceneData};
 use crate::view::View;
 use glam::{Vec2, Vec3};
 use phong_model::{ShadingMaterial, ShadingMode};
@@ -173,12 +181,13 @@ fn triangle_surface(data: &SceneData, gouraud: &[Vec3], eye: Vec3, d: Vec3, t: u
         }
     };
     let m = data.triangle_materials[t as usize] as usize;
-    let material = if data.textured[m] && mesh.has_uvs {
+    let (material, normal) = if data.textured[m] && mesh.has_uvs {
         let [t0, t1, t2] = tri.map(|k| data.uvs[k as usize]);
         let uv: Vec2 = t0 * w + t1 * u + t2 * v;
-        data.scene.materials[m].at(uv)
+        let normal = normal_mapped(data, mesh, t, normal, [w, u, v], uv);
+        (data.scene.materials[m].at(uv), normal)
     } else {
-        data.scene.materials[m].untextured()
+        (data.scene.materials[m].untextured(), normal)
     };
     Surface::Lit(LitPoint {
         position,
@@ -187,4 +196,30 @@ fn triangle_surface(data: &SceneData, gouraud: &[Vec3], eye: Vec3, d: Vec3, t: u
         two_sided: mesh.two_sided,
         material,
     })
+}
+
+/// The shading normal of triangle `t` (of `mesh`) at barycentric weights `[w, u, v]` (of
+/// vertices 0, 1, 2) and texture coordinate `uv`, for the unit normal `normal` there: `normal`
+/// perturbed by the material's normal map where the mesh has tangents and texture coordinates
+/// and is not Gouraud-shaded, else `normal` unchanged (the tracer's rule, see the module
+/// documentation).
+#[inline]
+pub fn normal_mapped(
+    data: &SceneData,
+    mesh: &MeshInfo,
+    t: u32,
+    normal: Vec3,
+    [w, u, v]: [f32; 3],
+    uv: Vec2,
+) -> Vec3 {
+    let m = data.triangle_materials[t as usize] as usize;
+    let Some(map) = data.scene.materials[m].normal_map.as_ref() else {
+        return normal;
+    };
+    if !(mesh.has_tangents && mesh.has_uvs) || mesh.shading == ShadingMode::Gouraud {
+        return normal;
+    }
+    let [a, b, c] = data.triangles[t as usize].map(|k| data.tangents[k as usize]);
+    let tangent = a * w + b * u + c * v;
+    map.apply(normal, tangent.truncate().extend(a.w), uv)
 }

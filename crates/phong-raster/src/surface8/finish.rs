@@ -1,5 +1,5 @@
 //! The per-lane finishing of [`super::surfaces8`] for the rare lanes the vector code leaves
-//! open: Gouraud colours, texture lookups, and degenerate geometry (which falls back to the
+//! open: Gouraud colours, texture lookups (and normal maps), and degenerate geometry (which falls back to the
 //! scalar [`crate::surface::surface`]).
 
 use super::gather::{Kind, Refs};
@@ -80,6 +80,17 @@ pub(super) fn finish(
             let uv: Vec2 = t0 * w[lane] + t1 * u[lane] + t2 * v[lane];
             let m = g.material[lane] as usize;
             put_material(pts, lane, &data.scene.materials[m].at(uv));
+            if data.scene.materials[m].normal_map.is_some() {
+                let mesh = &data.meshes[data.triangle_meshes[t as usize] as usize];
+                let n = Vec3::new(
+                    pts.normal[0][lane],
+                    pts.normal[1][lane],
+                    pts.normal[2][lane],
+                );
+                let weights = [w[lane], u[lane], v[lane]];
+                let n = crate::surface::normal_mapped(data, mesh, t, n, weights, uv);
+                put3(&mut pts.normal, lane, n);
+            }
         }
     }
 }
