@@ -16,8 +16,7 @@ MOVED_LIGHT="2:position=3.5,0.6,-2.5"
 RUN_TIMEOUT=300
 
 echo "== viewer smoke test (scripts/view-smoke.sh)"
-# The test profile: what `cargo test` just built, so CI rebuilds nothing here.
-cargo build --profile test --bin phong
+cargo build --bin phong
 bin="${CARGO_TARGET_DIR:-target}/debug/phong"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
