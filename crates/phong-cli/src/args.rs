@@ -155,6 +155,11 @@ pub struct BenchArgs {
     /// and one shadow ray per light per hit, with the checksums of `bench/embree`.
     #[arg(long)]
     pub embree_rays: bool,
+    /// Let each timed frame reuse what the last one computed for the unchanged camera (the
+    /// rasterizer's transformed and binned geometry): the frame a viewer gets while only lights
+    /// or materials change. By default every frame is a whole frame, as a moving camera's is.
+    #[arg(long)]
+    pub still_camera: bool,
     /// Overrides of the scene's settings.
     #[command(flatten)]
     pub overrides: Overrides,

@@ -67,12 +67,18 @@ fn frames(
         let mut renderer = backend::create(args.overrides.backend, scene)?;
         let setup_ms = ms(t);
         let mut image = Image::default();
+        // Every timed frame is a whole frame unless --still-camera: nothing the previous one
+        // computed for the view is reused (the rasterizer would skip its geometry stage).
         let (median, _) = timed(args, report, || {
+            if !args.still_camera {
+                renderer.forget_view();
+            }
             renderer.render_into(&mut image, &NoProgress)
         })?;
         let stats = renderer.stats();
         report["fps"] = json!(1000.0 / median);
         report["setup_ms"] = json!(setup_ms);
+        report["still_camera"] = json!(args.still_camera);
         if args.overrides.backend == BackendKind::Trace {
             report["bvh_build_ms"] = json!(stats.build_ms);
             report["bvh_mb"] = json!(stats.accel_bytes as f64 / (1u64 << 20) as f64);

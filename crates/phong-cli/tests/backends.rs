@@ -12,11 +12,6 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The largest difference, in 8-bit steps, that counts as agreement.
-const TOLERANCE: u8 = 2;
-/// The fraction of pixels that must agree.
-const MIN_AGREEING: f64 = 0.99;
-
 fn render(scene: &Path, backend: &str, out: &Path) -> image::RgbImage {
     let o = Command::new(env!("CARGO_BIN_EXE_phong"))
         .arg("render")
@@ -39,25 +34,7 @@ fn agree(scene: &Path) {
     let dir = tempfile::tempdir().unwrap();
     let t = render(scene, "trace", &dir.path().join("trace.png"));
     let r = render(scene, "raster", &dir.path().join("raster.png"));
-    assert_eq!(t.dimensions(), r.dimensions());
-    let total = (t.width() * t.height()) as usize;
-    let bad = t
-        .pixels()
-        .zip(r.pixels())
-        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(x, y)| x.abs_diff(y) > TOLERANCE))
-        .count();
-    let fraction = 1.0 - bad as f64 / total as f64;
-    println!(
-        "{}: {:.4} % of pixels agree",
-        scene.display(),
-        100.0 * fraction
-    );
-    assert!(
-        fraction >= MIN_AGREEING,
-        "{}: only {:.3} % of pixels within {TOLERANCE}/255 ({bad} of {total} differ)",
-        scene.display(),
-        100.0 * fraction
-    );
+    common::assert_agreement(&scene.display().to_string(), common::agreement(&t, &r));
 }
 
 fn workspace() -> PathBuf {

@@ -13,10 +13,6 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-/// The largest difference, in 8-bit steps, that counts as agreement.
-const TOLERANCE: u8 = 2;
-/// The fraction of pixels that must agree.
-const MIN_AGREEING: f64 = 0.99;
 /// The test image size.
 const SIZE: [&str; 4] = ["--width", "160", "--height", "120"];
 /// What the CLI says where there is no adapter.
@@ -59,14 +55,7 @@ fn agreement(scene: &Path, shadows: &str) -> Option<f64> {
     let ri = image::open(dir.path().join("raster.png"))
         .unwrap()
         .to_rgb8();
-    assert_eq!(gi.dimensions(), ri.dimensions());
-    let total = (gi.width() * gi.height()) as usize;
-    let bad = gi
-        .pixels()
-        .zip(ri.pixels())
-        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(x, y)| x.abs_diff(y) > TOLERANCE))
-        .count();
-    Some(1.0 - bad as f64 / total as f64)
+    Some(common::agreement(&gi, &ri))
 }
 
 fn agree(scene: &Path) {
@@ -77,17 +66,8 @@ fn agree_with(scene: &Path, shadows: &str) {
     let Some(fraction) = agreement(scene, shadows) else {
         return;
     };
-    println!(
-        "{} (shadows {shadows}): {:.4} % of pixels agree",
-        scene.display(),
-        100.0 * fraction
-    );
-    assert!(
-        fraction >= MIN_AGREEING,
-        "{}: only {:.3} % of pixels within {TOLERANCE}/255",
-        scene.display(),
-        100.0 * fraction
-    );
+    let what = format!("{} (shadows {shadows})", scene.display());
+    common::assert_agreement(&what, fraction);
 }
 
 fn workspace() -> PathBuf {
@@ -204,6 +184,50 @@ fn cornell_box() {
     agree(&p);
 }
 
+/// The share of pixels the normal map must change on [`normal_mapped_gltf`]'s box by more than
+/// the tolerance: its map, the Cesium logo read as normals, is far from the flat texel
+/// (0.5, 0.5, 1) almost everywhere (a white texel tilts the normal by 54°), and the box fills
+/// much of the image (about 0.65 of the pixels change on lavapipe).
+const GLTF_MIN_CHANGED: f64 = 0.2;
+
+/// A real glTF with a normal map: the Khronos BoxTextured sample with its texture used as its
+/// `normalTexture` too (the shared assets hold no sample with a normal map of its own). Its
+/// tangents are the loader's MikkTSpace ones; the GPU agrees with the rasterizer on it, and
+/// the map visibly changes the GPU image.
+#[test]
+fn normal_mapped_gltf() {
+    let src = workspace()
+        .join("../shared/assets/khronos-gltf-samples/BoxTextured/glTF-Embedded/BoxTextured.gltf");
+    if !src.exists() {
+        println!("skipped: {} is absent", src.display());
+        return;
+    }
+    let text = std::fs::read_to_string(&src).unwrap();
+    let mut gltf: serde_json::Value = serde_json::from_str(&text).unwrap();
+    gltf["materials"][0]["normalTexture"] = serde_json::json!({ "index": 0 });
+    let dir = tempfile::tempdir().unwrap();
+    let mapped = dir.path().join("BoxTextured-normal-mapped.gltf");
+    std::fs::write(&mapped, gltf.to_string()).unwrap();
+    agree(&mapped);
+    let with = dir.path().join("with.png");
+    let without = dir.path().join("without.png");
+    let g = phong(&mapped, "gpu", "off", &with);
+    if !g.status.success() && String::from_utf8_lossy(&g.stderr).contains(NO_ADAPTER) {
+        return;
+    }
+    assert!(g.status.success(), "{}", String::from_utf8_lossy(&g.stderr));
+    let g = phong(&src, "gpu", "off", &without);
+    assert!(g.status.success(), "{}", String::from_utf8_lossy(&g.stderr));
+    let with = image::open(&with).unwrap().to_rgb8();
+    let without = image::open(&without).unwrap().to_rgb8();
+    let changed = 1.0 - common::agreement(&with, &without);
+    println!("{changed:.4} of pixels changed by the normal map");
+    assert!(
+        changed > GLTF_MIN_CHANGED,
+        "only {changed:.4} of pixels changed"
+    );
+}
+
 /// Extra scenes from `PHONG_AGREE_SCENES` (`:`-separated), e.g. the generated bench scenes.
 #[test]
 fn listed_scenes() {
@@ -279,7 +303,7 @@ fn explain_reports_the_gpu_pixel() {
         let close = wrote
             .iter()
             .zip(traced)
-            .all(|(a, b)| a.abs_diff(b) <= TOLERANCE);
+            .all(|(a, b)| a.abs_diff(b) <= common::TOLERANCE);
         assert!(close, "traced {traced:?} vs gpu {wrote:?} at ({x}, {y})");
     }
 }

@@ -4,8 +4,8 @@
 
 use thiserror::Error;
 
-/// Storage buffers one shader stage of this back end binds (the shading pass: eleven).
-const STORAGE_BUFFERS_PER_STAGE: u32 = 11;
+/// Storage buffers one shader stage of this back end binds (the shading pass: twelve).
+const STORAGE_BUFFERS_PER_STAGE: u32 = 12;
 
 /// Why the GPU back end could not start or render.
 #[derive(Debug, Error)]

@@ -1,21 +1,15 @@
 //! One frame's camera for the GPU passes, computed as the CPU rasterizer computes its view
 //! (phong-raster's `view.rs` and `analytic.rs`, the same formulas in the same precision): the
 //! sample grid of `samples`, the projection with `w` = view depth, the near distance from the
-//! scene bounds, the ray steps `D(i, j)` with `D·f = 1`, and each sphere's bounding rectangle
+//! scene bounds (`phong_model::raster_plan::near_far`, the very function the rasterizer calls), the ray steps `D(i, j)` with `D·f = 1`, and each sphere's bounding rectangle
 //! of samples (the impostor quads).
 
 use crate::layout::{GpuFrame, GpuSphereDraw};
 use glam::{Mat4, Vec3, Vec4};
 use phong_model::gpu_layout::{specular_code, vec4, GpuTermMask};
+use phong_model::raster_plan::{near_far, view_from_world};
 use phong_model::Scene;
 
-/// Distance in front of the eye, as a fraction of the scene's depth, where the near plane goes
-/// when the scene surrounds the eye.
-const NEAR_FRACTION_OF_DEPTH: f32 = 1e-5;
-/// The near plane sits this fraction in front of the nearest bound, so nothing is clipped.
-const NEAR_MARGIN: f32 = 1e-3;
-/// The smallest near distance ever used (scenes of zero extent).
-const MIN_NEAR: f32 = 1e-6;
 /// Samples added around a sphere's projected rectangle, so rounding never cuts a silhouette.
 const RECT_MARGIN: f64 = 1.0;
 
@@ -41,13 +35,7 @@ pub fn frame(scene: &Scene, shadows: bool) -> (GpuFrame, Vec<GpuSphereDraw>) {
     let (a, b) = sample_grid(s.samples);
     let rays = scene.camera.rays(w, h);
     let (f, r, u, e) = (rays.forward, rays.right, rays.up, rays.eye);
-    let view_from_world = Mat4::from_cols(
-        Vec4::new(r.x, r.y, r.z, -r.dot(e)),
-        Vec4::new(u.x, u.y, u.z, -u.dot(e)),
-        Vec4::new(f.x, f.y, f.z, -f.dot(e)),
-        Vec4::W,
-    )
-    .transpose();
+    let view_from_world = view_from_world(e, r, u, f);
     let (grid_w, grid_h) = (w * a, h * b);
     let t = rays.tan_half_fov;
     let aspect = rays.aspect;
@@ -119,32 +107,6 @@ pub fn frame(scene: &Scene, shadows: bool) -> (GpuFrame, Vec<GpuSphereDraw>) {
         })
         .collect();
     (frame, draws)
-}
-
-/// `(znear, zfar)` from the scene bounds (phong-raster's `view.rs`: `near_far`).
-fn near_far(eye: Vec3, forward: Vec3, bounds: Option<(Vec3, Vec3)>) -> (f32, f32) {
-    let Some((lo, hi)) = bounds else {
-        return (MIN_NEAR, 1.0);
-    };
-    let mut zmin = f32::INFINITY;
-    let mut zmax = f32::NEG_INFINITY;
-    for k in 0..8 {
-        let c = Vec3::new(
-            if k & 1 == 0 { lo.x } else { hi.x },
-            if k & 2 == 0 { lo.y } else { hi.y },
-            if k & 4 == 0 { lo.z } else { hi.z },
-        );
-        let z = (c - eye).dot(forward);
-        zmin = zmin.min(z);
-        zmax = zmax.max(z);
-    }
-    let zfar = zmax.max(MIN_NEAR);
-    let znear = if zmin > 0.0 {
-        zmin * (1.0 - NEAR_MARGIN)
-    } else {
-        zfar * NEAR_FRACTION_OF_DEPTH
-    };
-    (znear.max(MIN_NEAR), zfar)
 }
 
 /// The camera of the sample grid, for the sphere rectangles.

@@ -1,7 +1,7 @@
 //! The GPU back end's own buffer layouts (the model's lights and materials are
-//! `phong_model::gpu_layout`): the frame uniform, mesh vertices and triangles, spheres, planes
-//! and the sphere impostors' screen rectangles. `#[repr(C)]`, 16-byte fields, sizes checked at
-//! compile time; `shaders/common.wgsl` declares the same structs (a naga test compares them).
+//! `phong_model::gpu_layout`): the frame uniform, mesh vertices and triangles, spheres, planes,
+//! the sphere impostors' screen rectangles, and a triangle's info bits. `#[repr(C)]`, 16-byte
+//! fields, sizes checked at compile time; `shaders/common.wgsl` declares the same structs (a naga test compares them).
 
 use bytemuck::{Pod, Zeroable};
 
@@ -9,8 +9,14 @@ use bytemuck::{Pod, Zeroable};
 pub const TRI_TWO_SIDED: u32 = 1 << 27;
 /// Bit set where the material has maps and the mesh texture coordinates.
 pub const TRI_TEXTURED: u32 = 1 << 28;
-/// Where the shading mode sits in the info word: 0 Phong, 1 flat, 2 Gouraud.
+/// Where the shading mode sits in the info word (bits 29–30): 0 Phong, 1 flat, 2 Gouraud.
 pub const TRI_MODE_SHIFT: u32 = 29;
+/// The mode's bits once shifted down.
+pub const TRI_MODE_MASK: u32 = 3;
+/// Bit set where the material has a normal map and the mesh tangents and texture coordinates
+/// and is not Gouraud-shaded: the shading pass then perturbs the normal (the rasterizer's
+/// rule). The mesh's tangents are in the tangent buffer at the triangle's vertex indices.
+pub const TRI_NORMAL_MAPPED: u32 = 1 << 31;
 /// The material index bits of the info word.
 pub const TRI_MATERIAL_MASK: u32 = (1 << 27) - 1;
 /// Mode value of Phong shading (interpolated normals).
@@ -156,3 +162,6 @@ const _: () = assert!(std::mem::size_of::<GpuSphere>() == 32);
 const _: () = assert!(std::mem::size_of::<GpuPlane>() == 48);
 const _: () = assert!(std::mem::size_of::<GpuSphereDraw>() == 32);
 const _: () = assert!(std::mem::size_of::<GpuTexture>() == 16);
+// The mode bits (values up to MODE_GOURAUD) stay clear of the normal-map bit.
+const _: () = assert!(MODE_GOURAUD & TRI_MODE_MASK == MODE_GOURAUD);
+const _: () = assert!((TRI_MODE_MASK << TRI_MODE_SHIFT) & TRI_NORMAL_MAPPED == 0);

@@ -20,7 +20,6 @@ pub mod layout;
 pub mod pipelines;
 pub mod renderer;
 pub mod shadow;
-pub mod shadow_plan;
 pub mod upload;
 pub mod vectors;
 

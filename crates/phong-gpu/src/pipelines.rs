@@ -22,8 +22,8 @@ pub const ID_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// The shading pass's workgroup side (`WORKGROUP` in `shade_pass.wgsl`).
 pub const WORKGROUP: u32 = 8;
-/// Storage buffers of bind group 0 (bindings 1 to 9).
-const SCENE_STORAGE_BINDINGS: u32 = 9;
+/// Storage buffers of bind group 0 (bindings 1 to 10).
+const SCENE_STORAGE_BINDINGS: u32 = 10;
 
 /// The complete source of the visibility pass.
 pub fn visibility_source() -> String {

@@ -198,6 +198,7 @@ fn upload(ctx: &GpuContext, p: &Pipelines, scene: &Scene) -> Result<Resources, G
         std::mem::size_of_val(arrays.vertices.as_slice()),
         std::mem::size_of_val(arrays.triangles.as_slice()),
         std::mem::size_of_val(arrays.texels.as_slice()),
+        std::mem::size_of_val(arrays.tangents.as_slice()),
         (w as usize * h as usize) * PIXEL_BYTES as usize,
     ];
     let cap = limits
@@ -224,6 +225,7 @@ fn upload(ctx: &GpuContext, p: &Pipelines, scene: &Scene) -> Result<Resources, G
             storage(dev, "lights", &arrays.lights),
             storage(dev, "textures", &arrays.textures),
             storage(dev, "texels", &arrays.texels),
+            storage(dev, "tangents", &arrays.tangents),
         ];
         let mut entries = vec![wgpu::BindGroupEntry {
             binding: 0,

@@ -1,4 +1,5 @@
-//! The shadow maps on the device: the planned maps ([`crate::shadow_plan`]) packed as
+//! The shadow maps on the device: the planned maps ([`phong_model::raster_plan`], the plan the
+//! CPU rasterizer draws too) packed as
 //! [`GpuShadowMap`]s, two depth-texture arrays (single maps, cube faces) and one depth-only
 //! render pass per map, drawn once per scene when it is uploaded (the maps depend on the scene,
 //! not the camera, as in the CPU rasterizer). With shadows off the arrays are 1×1 stand-ins.
@@ -9,9 +10,9 @@ use crate::layout::{
     SHADOW_NONE, SHADOW_ORTHO, SHADOW_PERSP,
 };
 use crate::pipelines::{Pipelines, DEPTH_FORMAT};
-use crate::shadow_plan::{LightPlan, Projection, ShadowPlan};
 use glam::Vec3;
 use phong_model::gpu_layout::vec4;
+use phong_model::raster_plan::{LightPlan, Projection, ShadowPlan};
 use phong_model::Scene;
 use wgpu::util::DeviceExt;
 
@@ -83,13 +84,10 @@ fn table(plan: &ShadowPlan, lights: usize) -> (Vec<GpuShadowMap>, Vec<(Projectio
                 draws.push((*proj, plan.single_size, draw(j as u32, false, single_layer)));
                 single_layer += 1;
             }
-            LightPlan::Cube(faces) => {
+            LightPlan::Cube { position, faces } => {
                 let first = maps.len() as u32;
-                let Projection::Persp { eye, .. } = faces[0] else {
-                    continue;
-                };
                 maps[j] = GpuShadowMap {
-                    origin: vec4(eye, 0.0),
+                    origin: vec4(*position, 0.0),
                     info: [SHADOW_CUBE, 0, first, 0],
                     ..GpuShadowMap::default()
                 };
@@ -149,11 +147,7 @@ pub fn build(
     let plan = if shadows {
         ShadowPlan::new(scene)
     } else {
-        ShadowPlan {
-            lights: Vec::new(),
-            single_size: 1,
-            face_size: 1,
-        }
+        ShadowPlan::empty()
     };
     let (singles, faces) = plan.counts();
     let limits = dev.limits();

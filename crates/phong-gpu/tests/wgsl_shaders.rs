@@ -1,9 +1,11 @@
 //! Every WGSL module of the GPU back end validates with naga (no adapter needed), and the structs
-//! of `shaders/common.wgsl` have the field offsets and sizes of `layout.rs`.
+//! of `shaders/common.wgsl` have the field offsets and sizes of `layout.rs`, and its triangle
+//! info constants the values of `layout.rs`.
 
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 use phong_gpu::layout::{
-    GpuFrame, GpuPlane, GpuShadowMap, GpuSphere, GpuSphereDraw, GpuTexture, GpuTriangle, GpuVertex,
+    self, GpuFrame, GpuPlane, GpuShadowMap, GpuSphere, GpuSphereDraw, GpuTexture, GpuTriangle,
+    GpuVertex,
 };
 use phong_gpu::pipelines::{shade_source, shadow_source, visibility_source};
 use phong_gpu::vectors::kernel_source;
@@ -93,4 +95,37 @@ fn common_struct_offsets_match() {
     same_layout!(m, GpuSphereDraw, [rect, sphere]);
     same_layout!(m, GpuTexture, [info]);
     same_layout!(m, GpuShadowMap, [ndc_from_world, origin, s, u, f, info]);
+}
+
+fn u32_constant(module: &naga::Module, name: &str) -> u32 {
+    let (_, c) = module
+        .constants
+        .iter()
+        .find(|(_, c)| c.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("common.wgsl has no constant {name}"));
+    match module.global_expressions[c.init] {
+        naga::Expression::Literal(naga::Literal::U32(v)) => v,
+        ref other => panic!("{name} is not a u32 literal: {other:?}"),
+    }
+}
+
+/// The triangle info word means the same on both sides (the shading pass reads its material,
+/// flags and mode with these).
+#[test]
+fn triangle_info_constants_match() {
+    let m = parse("shade pass", &shade_source());
+    let pairs = [
+        ("TRI_TWO_SIDED", layout::TRI_TWO_SIDED),
+        ("TRI_TEXTURED", layout::TRI_TEXTURED),
+        ("TRI_NORMAL_MAPPED", layout::TRI_NORMAL_MAPPED),
+        ("TRI_MODE_SHIFT", layout::TRI_MODE_SHIFT),
+        ("TRI_MODE_MASK", layout::TRI_MODE_MASK),
+        ("TRI_MATERIAL_MASK", layout::TRI_MATERIAL_MASK),
+        ("MODE_PHONG", layout::MODE_PHONG),
+        ("MODE_FLAT", layout::MODE_FLAT),
+        ("MODE_GOURAUD", layout::MODE_GOURAUD),
+    ];
+    for (name, value) in pairs {
+        assert_eq!(u32_constant(&m, name), value, "{name}");
+    }
 }

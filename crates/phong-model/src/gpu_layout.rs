@@ -74,11 +74,12 @@ pub struct GpuMaterial {
     pub specular: [f32; 4],
     /// `ke`.
     pub emission: [f32; 4],
-    /// `[α, 0, 0, 0]`.
+    /// `[α, normal-map scale, 0, 0]` (the scale is [`crate::NormalMap::scale`], or the
+    /// default where there is no normal map).
     pub shininess: [f32; 4],
     /// `[map_Kd, map_Ks, map_Ka, map_Ns]`, each a texture index or [`NO_TEXTURE`].
     pub maps: [u32; 4],
-    /// `[emission map, NO_TEXTURE, NO_TEXTURE, NO_TEXTURE]` (normal maps are not packed).
+    /// `[emission map, normal map, NO_TEXTURE, NO_TEXTURE]`.
     pub maps2: [u32; 4],
 }
 
@@ -176,14 +177,24 @@ impl GpuMaterial {
         }
     }
 
-    /// Packs a scene material with its maps' texture indices (`[map_Kd, map_Ks, map_Ka, map_Ns]`
-    /// and the emission map).
-    pub fn from_material(m: &Material, maps: [u32; 4], emission_map: u32) -> GpuMaterial {
-        GpuMaterial {
+    /// Packs a scene material with its maps' texture indices (`[map_Kd, map_Ks, map_Ka, map_Ns]`,
+    /// the emission map and the normal map) and its normal map's scale.
+    pub fn from_material(
+        m: &Material,
+        maps: [u32; 4],
+        emission_map: u32,
+        normal_map: u32,
+    ) -> GpuMaterial {
+        let mut g = GpuMaterial {
             maps,
-            maps2: [emission_map, NO_TEXTURE, NO_TEXTURE, NO_TEXTURE],
+            maps2: [emission_map, normal_map, NO_TEXTURE, NO_TEXTURE],
             ..GpuMaterial::from_shading(&m.untextured())
-        }
+        };
+        g.shininess[1] = m
+            .normal_map
+            .as_ref()
+            .map_or(crate::DEFAULT_NORMAL_SCALE, |n| n.scale);
+        g
     }
 }
 

@@ -26,6 +26,7 @@ pub mod limits;
 pub mod material;
 pub mod normal_map;
 pub mod output;
+pub mod raster_plan;
 pub mod renderer;
 pub mod scene;
 pub mod shade;

@@ -89,6 +89,12 @@ pub trait Renderer: Send + Sync {
         Ok(image)
     }
 
+    /// Forgets the per-view work the last frame left for the next (for a rasterizer, the
+    /// transformed, clipped and binned geometry it reuses while the camera stands still), so the
+    /// next frame does all of it, as if the camera had moved. `phong bench` calls this before
+    /// every frame it times: a real-time frame pays for its geometry, as an OpenGL frame does.
+    fn forget_view(&mut self) {}
+
     /// Counters of the set-up and of the last frame.
     fn stats(&self) -> RenderStats {
         RenderStats::default()

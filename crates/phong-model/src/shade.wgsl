@@ -35,8 +35,8 @@ struct GpuLight {
     kind: vec4<u32>,
 }
 
-// One material (gpu_layout.rs: GpuMaterial). maps = [map_Kd, map_Ks, map_Ka, map_Ns],
-// maps2 = [emission map, -, -, -].
+// One material (gpu_layout.rs: GpuMaterial). shininess = [α, normal-map scale, -, -],
+// maps = [map_Kd, map_Ks, map_Ka, map_Ns], maps2 = [emission map, normal map, -, -].
 struct GpuMaterial {
     ambient: vec4<f32>,
     diffuse: vec4<f32>,

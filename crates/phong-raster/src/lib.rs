@@ -63,6 +63,7 @@ pub mod shade8;
 pub mod shading;
 pub mod shadow;
 pub mod simd;
+pub mod spec_floor;
 pub mod surface;
 pub mod surface8;
 pub mod tiles;

@@ -17,6 +17,7 @@ use crate::scene_data::{Primitive, SceneData};
 use crate::shading::{resolve, shade_tile, ShadeContext, Visible};
 use crate::shadow::ShadowMaps;
 use crate::simd::Level;
+use crate::spec_floor::SpecFloors;
 use crate::tiles::TileGrid;
 use crate::view::View;
 use glam::Vec3;
@@ -44,6 +45,7 @@ pub struct Rasterizer {
     analytic: Analytic,
     gouraud: Vec<Vec3>,
     shadows: Option<ShadowMaps>,
+    floors: SpecFloors,
     scratch: Vec<Mutex<Scratch>>,
     stats: RenderStats,
 }
@@ -70,6 +72,7 @@ impl Rasterizer {
             analytic: Analytic::default(),
             gouraud: Vec::new(),
             shadows: None,
+            floors: SpecFloors::default(),
             scratch: Vec::new(),
             stats: RenderStats::default(),
         };
@@ -186,6 +189,9 @@ impl Renderer for Rasterizer {
             };
             vertex_colors(&self.data, view.rays.eye, &vis, &mut self.gouraud);
         }
+        // Materials and lights may change between frames (a viewer): a small table, rebuilt.
+        self.floors
+            .update(&self.data.shading_materials, &scene.lights);
         let threads = rayon::current_num_threads().max(1);
         if self.scratch.len() < threads {
             self.scratch.resize_with(threads, Default::default);
@@ -197,6 +203,7 @@ impl Renderer for Rasterizer {
             gouraud: &self.gouraud,
             shadows,
             terms: s.terms,
+            floors: &self.floors,
             background: if s.terms.emission {
                 s.background
             } else {
@@ -247,6 +254,10 @@ impl Renderer for Rasterizer {
         progress.finish();
         self.stats.primary_rays = view.grid_w as u64 * view.grid_h as u64;
         Ok(())
+    }
+
+    fn forget_view(&mut self) {
+        self.geometry_for = None;
     }
 
     fn stats(&self) -> RenderStats {

@@ -149,12 +149,17 @@ pub fn shade8<V: Lanes>(
     model: SpecularModel,
     visible: &mut impl FnMut(usize, &V3<V>, &V3<V>, V::Mask) -> V,
 ) -> V3<V> {
-    shade8_masked(g, m, lights, model, &TermMask::ALL, visible)
+    shade8_masked(g, m, lights, model, &TermMask::ALL, &[], visible)
 }
 
 /// [`shade8`] keeping only the terms of `mask` (the twin of [`phong_model::shade_masked`]):
 /// lights the mask drops are skipped (and `visible` is not asked for them), and only the kept
 /// terms are summed. With [`TermMask::ALL`] (a constant the compiler folds) it is `shade8`.
+///
+/// `floors` is empty or holds, per light, the cosine of [`crate::spec_floor`] below which the
+/// eight points' material cannot have a specular term above [`crate::spec_floor::NEGLIGIBLE`]:
+/// where every lane's `r·v` (or `n·h`) is at or below it, the power is skipped and the term is
+/// 0 — a difference below `2⁻³²` per light.
 #[inline(always)]
 pub fn shade8_masked<V: Lanes>(
     g: &Geom8<V>,
@@ -162,6 +167,7 @@ pub fn shade8_masked<V: Lanes>(
     lights: &[Light],
     model: SpecularModel,
     mask: &TermMask,
+    floors: &[f32],
     visible: &mut impl FnMut(usize, &V3<V>, &V3<V>, V::Mask) -> V,
 ) -> V3<V> {
     let zero = V::splat(0.0);
@@ -249,11 +255,16 @@ pub fn shade8_masked<V: Lanes>(
                 }
             };
             let spec_lanes = lit & has_spec & cos.gt(zero);
-            // Most groups of eight see a given light's highlight in no lane: skip the power.
-            // (`α = 0` makes S = 1 even where r·v ≤ 0: 0⁰ = 1.)
-            let zero_alpha = m.alpha.eq(zero);
-            let spec_lanes = spec_lanes | (lit & has_spec & zero_alpha);
-            if spec_lanes.any() {
+            // Most groups of eight see a given light's highlight in no lane, or one too faint
+            // to count (under the floor): skip the power. (`α = 0` makes S = 1 even where
+            // r·v ≤ 0: 0⁰ = 1; its floor is 0.)
+            let zero_alpha = lit & has_spec & m.alpha.eq(zero);
+            let spec_lanes = spec_lanes | zero_alpha;
+            let worth = match floors.get(j) {
+                Some(&f) => (spec_lanes & cos.gt(V::splat(f))) | zero_alpha,
+                None => spec_lanes,
+            };
+            if worth.any() {
                 let s = pow0(cos.max(zero), m.alpha);
                 let sw = V::select(spec_lanes, fv * s, zero);
                 specular = V3::splat(ls).mul_add_scalar(sw, specular);

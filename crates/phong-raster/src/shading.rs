@@ -9,10 +9,11 @@
 
 use crate::aa::SampleGrid;
 use crate::scene_data::{SceneData, NO_PRIMITIVE};
-use crate::shade8::{shade8, shade8_masked};
+use crate::shade8::shade8_masked;
 use crate::shadow::ShadowMaps;
 use crate::simd::portable::Portable;
 use crate::simd::{Lanes, Level, LANES, V3};
+use crate::spec_floor::SpecFloors;
 use crate::surface8::{surfaces8, Hits};
 use crate::tiles::TileRect;
 use crate::view::View;
@@ -31,6 +32,8 @@ pub struct ShadeContext<'a> {
     pub shadows: Option<&'a ShadowMaps>,
     /// The terms kept (`scene.settings.terms`).
     pub terms: TermMask,
+    /// The cosine floors of the highlights ([`crate::spec_floor`]).
+    pub floors: &'a SpecFloors,
     /// What a sample that shows nothing gets: the background, or black where the mask drops
     /// emission (which owns the background).
     pub background: Vec3,
@@ -109,20 +112,29 @@ fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, vis: &Visible,
             );
             if s.lit.iter().any(|&b| b) {
                 let (lights, model) = (&scene.lights, scene.settings.specular);
+                let floors = match s.material {
+                    Some(m) => ctx.floors.of(m),
+                    None => &[],
+                };
                 // Three instantiations: without shadows `V_j = 1` is a constant the compiler
                 // folds away, and the whole model (the common case) folds the mask away.
                 let c = match (ctx.shadows, ctx.terms.is_all()) {
-                    (None, true) => {
-                        shade8::<V>(&s.geom, &s.mat, lights, model, &mut |_, _, _, _| {
-                            V::splat(1.0)
-                        })
-                    }
+                    (None, true) => shade8_masked::<V>(
+                        &s.geom,
+                        &s.mat,
+                        lights,
+                        model,
+                        &TermMask::ALL,
+                        floors,
+                        &mut |_, _, _, _| V::splat(1.0),
+                    ),
                     (None, false) => shade8_masked::<V>(
                         &s.geom,
                         &s.mat,
                         lights,
                         model,
                         &ctx.terms,
+                        floors,
                         &mut |_, _, _, _| V::splat(1.0),
                     ),
                     (Some(sh), _) => shade8_masked::<V>(
@@ -131,6 +143,7 @@ fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, vis: &Visible,
                         lights,
                         model,
                         &ctx.terms,
+                        floors,
                         &mut |j, nrm, l, m| sh.visibility_lanes::<V>(j, &s.geom, nrm, l, m),
                     ),
                 };

@@ -1,6 +1,7 @@
 //! The camera of one frame as the rasterizer uses it: `clip_from_world = clip_from_view ·
 //! view_from_world`, the sample grid (pixels × the anti-aliasing grid), the near and far
-//! distances picked from the scene bounds, and the primary ray of each sample.
+//! distances picked from the scene bounds (both from [`phong_model::raster_plan`], the plan the
+//! GPU back end shares), and the primary ray of each sample.
 //!
 //! View space has `x` along the camera's right vector `s`, `y` along its up vector `u` and `z`
 //! along the forward vector `f` (so visible points have `z > 0`). Clip space is chosen so that
@@ -12,15 +13,8 @@
 use crate::aa::SampleGrid;
 use glam::{Mat4, Vec3, Vec4};
 use phong_model::camera::CameraRays;
+use phong_model::raster_plan::{near_far, view_from_world};
 use phong_model::Scene;
-
-/// Distance in front of the eye, as a fraction of the scene's depth, where the near plane goes
-/// when the scene surrounds the eye (1/z depth keeps precision for a near plane this close).
-const NEAR_FRACTION_OF_DEPTH: f32 = 1e-5;
-/// The near plane sits this fraction in front of the nearest bound, so nothing is clipped.
-const NEAR_MARGIN: f32 = 1e-3;
-/// The smallest near distance ever used (scenes of zero extent).
-const MIN_NEAR: f32 = 1e-6;
 
 /// One frame's camera.
 #[derive(Clone, Debug)]
@@ -62,13 +56,7 @@ impl View {
         let rays = scene.camera.rays(w, h);
         let (f, s, u) = (rays.forward, rays.right, rays.up);
         let e = rays.eye;
-        let view_from_world = Mat4::from_cols(
-            Vec4::new(s.x, s.y, s.z, -s.dot(e)),
-            Vec4::new(u.x, u.y, u.z, -u.dot(e)),
-            Vec4::new(f.x, f.y, f.z, -f.dot(e)),
-            Vec4::W,
-        )
-        .transpose();
+        let view_from_world = view_from_world(e, s, u, f);
         let (ga, gb) = (grid.a as f32, grid.b as f32);
         let grid_w = w * grid.a;
         let grid_h = h * grid.b;
@@ -133,34 +121,6 @@ impl View {
     pub fn depth_ray(&self, i: u32, j: u32) -> Vec3 {
         self.d0 + i as f32 * self.dx + j as f32 * self.dy
     }
-}
-
-/// `(znear, zfar)`: view depth is linear, so over a box its extremes are at corners. With the
-/// whole box in front of the eye the near plane goes just in front of it and clips nothing;
-/// otherwise it goes a small fraction of the depth in front of the eye.
-fn near_far(eye: Vec3, forward: Vec3, bounds: Option<(Vec3, Vec3)>) -> (f32, f32) {
-    let Some((lo, hi)) = bounds else {
-        return (MIN_NEAR, 1.0);
-    };
-    let mut zmin = f32::INFINITY;
-    let mut zmax = f32::NEG_INFINITY;
-    for k in 0..8 {
-        let c = Vec3::new(
-            if k & 1 == 0 { lo.x } else { hi.x },
-            if k & 2 == 0 { lo.y } else { hi.y },
-            if k & 4 == 0 { lo.z } else { hi.z },
-        );
-        let z = (c - eye).dot(forward);
-        zmin = zmin.min(z);
-        zmax = zmax.max(z);
-    }
-    let zfar = zmax.max(MIN_NEAR);
-    let znear = if zmin > 0.0 {
-        zmin * (1.0 - NEAR_MARGIN)
-    } else {
-        zfar * NEAR_FRACTION_OF_DEPTH
-    };
-    (znear.max(MIN_NEAR), zfar)
 }
 
 #[cfg(test)]

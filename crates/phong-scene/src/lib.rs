@@ -31,6 +31,7 @@ mod gltf;
 mod lights;
 mod locate;
 mod mtl;
+mod mtl_maps;
 mod obj;
 mod obj_text;
 mod objects;

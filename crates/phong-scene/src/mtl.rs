@@ -13,23 +13,24 @@
 //! | `illum` 3–7 | reflect = Ks | 0 |
 //! | `map_Kd`, `map_Ks`, `map_Ka` | colour maps, sRGB-decoded | – |
 //! | `map_Ns` | shininess map, linear | – |
-//! | `norm`, `bump`/`map_Bump` | normal map (tangent space, linear; a grey `bump` image is a height map and is turned into one, see [`as_normal_map`]) | – |
+//! | `norm`, `bump`/`map_Bump` | normal map (tangent space, linear; a grey `bump` image is a height map and is turned into one; `-bm` scales the slope, see [`crate::mtl_maps`]) | – |
 //!
 //! Cleaning keeps the line count and drops what `tobj` would choke on (it panics on `Kd 0.5`):
 //! a one-number colour becomes a grey, `spectral` colours and unparsable values are dropped with
-//! a note, and texture options (`-bm 1 -o 0 0 …`) before a map's file name are skipped.
+//! a note, and texture options (`-bm 1 -o 0 0 …`) before a map's file name are parsed by
+//! [`crate::mtl_maps`] (which reads `-bm` and notes options the MTL specification lacks).
 //! Problems in the values of an MTL never stop the model from loading: they become warnings.
 //! A texture map that cannot be loaded is an error (the render would silently lack it).
 
 use crate::errors::{Location, Warning};
+use crate::mtl_maps::{bump_normal_map, parse_map, takes_bump_multiplier};
 use crate::obj::ObjError;
 use crate::obj_text::{content, number, physical_lines};
 use crate::texture::{Encoding, TextureCache};
 use glam::Vec3;
 use phong_model::material::{DEFAULT_DIFFUSE, DEFAULT_IOR, DEFAULT_SHININESS};
-use phong_model::{Material, NormalMap, Texture, DEFAULT_NORMAL_SCALE};
+use phong_model::Material;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 /// The cleaned text, the `newmtl` lines, and notes for warnings.
 #[derive(Debug, Default)]
@@ -40,27 +41,29 @@ pub(crate) struct CleanMtl {
     pub names: Vec<(String, usize)>,
     /// 1-based line and message.
     pub notes: Vec<(usize, String)>,
+    /// Each material's `-bm` multipliers, indexed like `names`.
+    pub multipliers: Vec<BumpMultipliers>,
+}
+
+/// The `-bm` multipliers of one material's `bump`/`map_Bump` and `norm` maps (1 where the
+/// statement has none).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct BumpMultipliers {
+    pub bump: f32,
+    pub norm: f32,
+}
+
+impl Default for BumpMultipliers {
+    fn default() -> Self {
+        BumpMultipliers {
+            bump: 1.0,
+            norm: 1.0,
+        }
+    }
 }
 
 /// `illum` models that mean a mirror: 3 to 7 (reflection, ray traced, glass, Fresnel).
 const MIRROR_ILLUM: std::ops::RangeInclusive<u8> = 3..=7;
-
-/// Texture options and how many arguments each takes at most (numbers for `-o -s -t`).
-const TEXTURE_OPTIONS: [(&str, usize); 13] = [
-    ("-blendu", 1),
-    ("-blendv", 1),
-    ("-boost", 1),
-    ("-mm", 2),
-    ("-o", 3),
-    ("-s", 3),
-    ("-t", 3),
-    ("-texres", 1),
-    ("-clamp", 1),
-    ("-bm", 1),
-    ("-imfchan", 1),
-    ("-type", 1),
-    ("-colorspace", 1),
-];
 
 /// Cleans an MTL text (see the module documentation).
 pub(crate) fn clean_mtl(raw: &str) -> CleanMtl {
@@ -70,10 +73,16 @@ pub(crate) fn clean_mtl(raw: &str) -> CleanMtl {
         let body = content(line);
         let keyword = body.split_whitespace().next().unwrap_or("");
         let rest = body[keyword.len()..].trim();
-        match clean_statement(keyword, rest) {
+        let cleaned = if is_map(keyword) {
+            clean_map(keyword, rest, n, &mut out)
+        } else {
+            clean_statement(keyword, rest)
+        };
+        match cleaned {
             Ok(Some(text)) => {
                 if keyword == "newmtl" {
                     out.names.push((text["newmtl ".len()..].to_owned(), n));
+                    out.multipliers.push(BumpMultipliers::default());
                 }
                 out.text.push_str(&text);
             }
@@ -131,16 +140,32 @@ fn clean_statement(keyword: &str, rest: &str) -> Result<Option<String>, String> 
                 .map_err(|_| format!("`illum {t}`: expected a whole number 0 to 10"))?;
             format!("illum {x}")
         }
-        k if is_map(k) => {
-            let file = map_file(rest);
-            if file.is_empty() {
-                return Err(format!("`{k}` without a file name"));
-            }
-            format!("{} {file}", canonical_map(k))
-        }
         // Kt/Tf and the rest have no meaning in phong; tobj would keep them as unknown keys.
         _ => return Ok(None),
     }))
+}
+
+/// One map statement (line `n`) cleaned to `keyword file` for tobj; its notes and its `-bm`
+/// (for the material being defined) go into `out`.
+fn clean_map(
+    keyword: &str,
+    rest: &str,
+    n: usize,
+    out: &mut CleanMtl,
+) -> Result<Option<String>, String> {
+    let map = parse_map(keyword, rest);
+    out.notes.extend(map.notes.into_iter().map(|m| (n, m)));
+    if map.file.is_empty() {
+        return Err(format!("`{keyword}` without a file name"));
+    }
+    if let (Some(k), Some(m)) = (map.bump_multiplier, out.multipliers.last_mut()) {
+        if keyword == "norm" {
+            m.norm = k;
+        } else if takes_bump_multiplier(keyword) {
+            m.bump = k;
+        }
+    }
+    Ok(Some(format!("{} {}", canonical_map(keyword), map.file)))
 }
 
 /// Whether a keyword names a texture map.
@@ -157,38 +182,6 @@ fn canonical_map(keyword: &str) -> &str {
     }
 }
 
-/// The file name of a map statement, after its options; names with spaces are kept whole.
-pub(crate) fn map_file(rest: &str) -> &str {
-    let mut s = rest.trim_start();
-    while s.starts_with('-') {
-        let (flag, after) = split_word(s);
-        let max = TEXTURE_OPTIONS
-            .iter()
-            .find(|(f, _)| *f == flag)
-            .map_or(1, |(_, n)| *n);
-        s = after;
-        for taken in 0..max {
-            let (word, next) = split_word(s);
-            // `-o`, `-s`, `-t` take 1 to 3 numbers; other options exactly their count.
-            let numeric = word.parse::<f32>().is_ok();
-            if word.is_empty() || (taken > 0 && !numeric) || (max == 3 && !numeric) {
-                break;
-            }
-            s = next;
-        }
-    }
-    s.trim()
-}
-
-/// The first blank-separated word of `s` and the text after it.
-fn split_word(s: &str) -> (&str, &str) {
-    let s = s.trim_start();
-    match s.find(char::is_whitespace) {
-        Some(i) => (&s[..i], s[i..].trim_start()),
-        None => (s, ""),
-    }
-}
-
 /// Where one MTL material came from, for warnings and relative texture paths.
 #[derive(Clone, Debug)]
 pub(crate) struct Origin {
@@ -198,6 +191,8 @@ pub(crate) struct Origin {
     pub dir: PathBuf,
     /// The `newmtl` line.
     pub line: usize,
+    /// Its `-bm` multipliers.
+    pub multipliers: BumpMultipliers,
 }
 
 /// Maps one `tobj` material onto a phong [`Material`], loading its maps. A missing or broken
@@ -286,44 +281,13 @@ pub(crate) fn to_material(
         .normal_texture
         .clone()
         .or_else(|| m.unknown_param.get("norm").map(|n| n.trim().to_owned()));
-    let key = if m.normal_texture.is_some() {
-        "bump"
+    let (key, k) = if m.normal_texture.is_some() {
+        ("bump", origin.multipliers.bump)
     } else {
-        "norm"
+        ("norm", origin.multipliers.norm)
     };
-    material.normal_map = map(&normal_name, Encoding::Linear, key)?.map(|t| NormalMap {
-        texture: as_normal_map(t),
-        scale: DEFAULT_NORMAL_SCALE,
-    });
+    material.normal_map = map(&normal_name, Encoding::Linear, key)?.map(|t| bump_normal_map(t, k));
     Ok(material)
-}
-
-/// How steep a height map's slopes are as normals: a height step of 1 across one texel tilts
-/// the normal by 45°.
-const HEIGHT_SLOPE: f32 = 1.0;
-
-/// A map read as a normal map: as it is where it has colour (a tangent-space normal map), or,
-/// where every texel is grey, a height map turned into normals by central differences:
-/// `n = normalize(−k·∂h/∂x, −k·∂h/∂y, 1)` with `x` right and `y` up the image (`v` up), stored
-/// as `(n + 1)/2`. The `-bm` multiplier is not read (the cleaning drops map options).
-pub(crate) fn as_normal_map(t: Arc<Texture>) -> Arc<Texture> {
-    let grey = t.texels.iter().all(|v| v.x == v.y && v.y == v.z);
-    if !grey {
-        return t;
-    }
-    let (w, h) = (t.width as i64, t.height as i64);
-    let at = |x: i64, y: i64| t.texels[(y.rem_euclid(h) * w + x.rem_euclid(w)) as usize].x;
-    let mut texels = Vec::with_capacity(t.texels.len());
-    for y in 0..h {
-        for x in 0..w {
-            let dx = 0.5 * (at(x + 1, y) - at(x - 1, y));
-            // Rows go down the image; `y` up is the previous row minus the next.
-            let dy = 0.5 * (at(x, y - 1) - at(x, y + 1));
-            let n = Vec3::new(-HEIGHT_SLOPE * dx, -HEIGHT_SLOPE * dy, 1.0).normalize();
-            texels.push((n + Vec3::ONE) * 0.5);
-        }
-    }
-    Arc::new(Texture::new(t.width, t.height, texels))
 }
 
 /// A texture name relative to the MTL's folder; Windows separators are tried as `/` when the
@@ -342,28 +306,6 @@ fn texture_path(dir: &Path, name: &str) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Options before the file name are skipped; a name with spaces stays whole.
-    #[test]
-    fn map_options_are_skipped() {
-        assert_eq!(map_file("-bm 1 -o 0.5 0.5 bump.png"), "bump.png");
-        assert_eq!(map_file("-clamp on -s 2 my texture.png"), "my texture.png");
-        assert_eq!(map_file("tex.png"), "tex.png");
-        assert_eq!(map_file("-o 1 2 3 -blendu off t.png"), "t.png");
-    }
-
-    /// A grey ramp rising by 0.25 per texel to the right (heights 0, 0.25, 0.5, 0.75,
-    /// repeating): at texel 1, ∂h/∂x = (0.5 − 0)/2 = 0.25, so n = normalize(−0.25, 0, 1) and is
-    /// stored as (n + 1)/2. A coloured texture is kept as it is.
-    #[test]
-    fn grey_bump_becomes_normals() {
-        let ramp = (0..4).map(|i| Vec3::splat(0.25 * i as f32)).collect();
-        let n = as_normal_map(Arc::new(Texture::new(4, 1, ramp)));
-        let want = (Vec3::new(-0.25, 0.0, 1.0).normalize() + Vec3::ONE) * 0.5;
-        assert!((n.texels[1] - want).length() < 1e-6, "{}", n.texels[1]);
-        let colour = Arc::new(Texture::new(1, 1, vec![Vec3::new(0.5, 0.5, 1.0)]));
-        assert!(Arc::ptr_eq(&as_normal_map(Arc::clone(&colour)), &colour));
-    }
 
     /// `Kd 0.5` (one number) becomes a grey instead of reaching tobj, which would panic.
     #[test]

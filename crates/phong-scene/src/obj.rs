@@ -224,6 +224,7 @@ impl Libraries {
                     file: shown.clone(),
                     dir: path.parent().unwrap_or(Path::new("")).to_path_buf(),
                     line,
+                    multipliers: clean.multipliers.get(i).copied().unwrap_or_default(),
                 });
                 call.push(m.clone());
                 self.materials.push(m);

@@ -13,17 +13,12 @@ use std::sync::Arc;
 const SIZE: (u32, u32) = (64, 48);
 
 /// Files of the valid sets that cannot load, and why (each must fail, with this in its error).
-const EXPECTED_FAILURES: [(&str, &str); 3] = [
-    // The JSON of Lantern without its .bin: a missing buffer must be an error.
-    ("Lantern.gltf", "buffer 0"),
+const EXPECTED_FAILURES: [(&str, &str); 2] = [
+    // The JSON of Lantern without its .bin and images: what a material or mesh reads must be an
+    // error (its materials come first, so the missing base colour image is named).
+    ("Lantern.gltf", "cannot be read"),
     // POSITION's `max` has 2 components: the gltf crate's validation refuses it.
     ("minimal_accessor_invalid.gltf", "not valid glTF"),
-    // The spec reads an accessor without bufferView as zeros; the gltf crate 1.4's validation
-    // refuses it (documented in docs/gltf.md as a limit of the crate).
-    (
-        "non_sparse_accessor_without_buffer_view.gltf",
-        "bufferView: Missing data",
-    ),
 ];
 
 fn assets() -> Option<PathBuf> {

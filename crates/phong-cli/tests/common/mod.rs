@@ -1,10 +1,40 @@
-//! Helpers shared by the binary-level tests: where things are, running `phong`, reading EXRs.
+//! Helpers shared by the binary-level tests: where things are, running `phong`, reading EXRs,
+//! and how two back ends' images are compared.
 
 // Each test crate (reference, golden) uses a different subset of these helpers.
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+/// The largest difference, in 8-bit steps, that counts as two back ends agreeing on a pixel.
+pub const TOLERANCE: u8 = 2;
+/// The fraction of pixels two back ends that should agree must agree on (the rest are at
+/// silhouettes, where a sample falls on one side of an edge in one back end and on the other
+/// in the other).
+pub const MIN_AGREEING: f64 = 0.99;
+
+/// The fraction of pixels where every channel of `a` is within [`TOLERANCE`] of `b`'s.
+pub fn agreement(a: &image::RgbImage, b: &image::RgbImage) -> f64 {
+    assert_eq!(a.dimensions(), b.dimensions(), "images of different sizes");
+    let total = (a.width() * a.height()) as usize;
+    let bad = a
+        .pixels()
+        .zip(b.pixels())
+        .filter(|(p, q)| p.0.iter().zip(q.0).any(|(x, y)| x.abs_diff(y) > TOLERANCE))
+        .count();
+    1.0 - bad as f64 / total as f64
+}
+
+/// Prints `fraction` (of [`agreement`]) for `what` and fails the test below [`MIN_AGREEING`].
+pub fn assert_agreement(what: &str, fraction: f64) {
+    println!("{what}: {:.4} % of pixels agree", 100.0 * fraction);
+    assert!(
+        fraction >= MIN_AGREEING,
+        "{what}: only {:.3} % of pixels within {TOLERANCE}/255",
+        100.0 * fraction
+    );
+}
 
 /// The directory of this crate (`crates/phong-cli`).
 pub fn crate_dir() -> PathBuf {

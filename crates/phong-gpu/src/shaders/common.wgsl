@@ -52,6 +52,8 @@ struct GpuTexture {
 const TRI_TWO_SIDED: u32 = 0x08000000u;
 const TRI_TEXTURED: u32 = 0x10000000u;
 const TRI_MODE_SHIFT: u32 = 29u;
+const TRI_MODE_MASK: u32 = 3u;
+const TRI_NORMAL_MAPPED: u32 = 0x80000000u;
 const TRI_MATERIAL_MASK: u32 = 0x07ffffffu;
 const MODE_PHONG: u32 = 0u;
 const MODE_FLAT: u32 = 1u;

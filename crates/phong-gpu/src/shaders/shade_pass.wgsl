@@ -8,6 +8,8 @@
 @group(0) @binding(7) var<storage, read> lights: array<GpuLight>;
 @group(0) @binding(8) var<storage, read> textures: array<GpuTexture>;
 @group(0) @binding(9) var<storage, read> texels: array<vec4<f32>>;
+// The normal-mapped meshes' tangents (xyz, handedness in w), by global vertex index.
+@group(0) @binding(10) var<storage, read> tangents: array<vec4<f32>>;
 @group(1) @binding(0) var ids: texture_2d<u32>;
 @group(1) @binding(1) var<storage, read_write> out_pixels: array<f32>;
 
@@ -89,6 +91,17 @@ fn material_of(info: u32, uv: vec2<f32>) -> ShadingMaterial {
     return untextured(materials[index]);
 }
 
+// The normal n of a normal-mapped triangle (corners c, barycentric weights [w, u, v]) perturbed
+// by its material's map at uv, as phong-raster's surface.rs `normal_mapped`: the tangent is
+// interpolated like the normal, the first corner's handedness stands for the triangle, and a
+// degenerate tangent frame keeps n (perturb_normal).
+fn normal_mapped(info: u32, c: vec3<u32>, n: vec3<f32>, weights: vec3<f32>, uv: vec2<f32>) -> vec3<f32> {
+    let g = materials[info & TRI_MATERIAL_MASK];
+    let a = tangents[c.x];
+    let t = a * weights.x + tangents[c.y] * weights.y + tangents[c.z] * weights.z;
+    return perturb_normal(n, vec4<f32>(t.xyz, a.w), sample_texture(g.maps2.y, uv), g.shininess.y);
+}
+
 fn normalize_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
     let len2 = dot(v, v);
     if len2 > 0.0 && len2 < 3.4e38 {
@@ -152,7 +165,7 @@ fn triangle_surface(t: u32, eye: vec3<f32>, d: vec3<f32>) -> Surface {
     }
     let w = 1.0 - u - v;
     let info = tri.w;
-    let mode = info >> TRI_MODE_SHIFT;
+    let mode = (info >> TRI_MODE_SHIFT) & TRI_MODE_MASK;
     let face = normalize_or(cross(p1 - p0, p2 - p0), -d);
     var normal = face;
     if mode == MODE_PHONG {
@@ -162,6 +175,9 @@ fn triangle_surface(t: u32, eye: vec3<f32>, d: vec3<f32>) -> Surface {
     let uv1 = vec2<f32>(v1.position.w, v1.normal.w);
     let uv2 = vec2<f32>(v2.position.w, v2.normal.w);
     let uv = uv0 * w + uv1 * u + uv2 * v;
+    if (info & TRI_NORMAL_MAPPED) != 0u {
+        normal = normal_mapped(info, tri.xyz, normal, vec3<f32>(w, u, v), uv);
+    }
     let point = SurfacePoint(position, normal, -d, (info & TRI_TWO_SIDED) != 0u);
     return Surface(point, info, uv, mode == MODE_GOURAUD, tri.xyz, vec3<f32>(w, u, v));
 }

@@ -3,13 +3,13 @@
 //! rasterizer, spheres ray-cast per texel — and the filtered lookup that turns it into a light's
 //! visibility at a point.
 
-use super::projection::Projection;
 use crate::clip::ClipPlanes;
 use crate::raster::{draw_triangle, ScreenVertex, TileTarget};
 use crate::scene_data::SceneData;
 use crate::surface::ray_sphere_hit;
 use crate::tiles::TileRect;
 use glam::Vec3;
+use phong_model::raster_plan::Projection;
 
 /// The receiver is moved this many texels along its normal before the lookup (normal-offset
 /// bias), which keeps a lit surface from shadowing itself where it slopes against the texels.

@@ -37,6 +37,9 @@ pub struct Surfaces8<V: Lanes> {
     pub lit: [bool; LANES],
     /// The colour of the other lanes (background, Gouraud colour).
     pub fixed: [Vec3; LANES],
+    /// The material of every lane, when it is one untextured material for all (what
+    /// [`crate::spec_floor`]'s floors are computed for).
+    pub material: Option<u32>,
 }
 
 /// What the visibility pass left at up to eight neighbouring samples of a row.
@@ -205,6 +208,7 @@ pub fn surfaces8<V: Lanes>(
             mat: pts.material::<V>(),
             lit,
             fixed,
+            material: None,
         };
     }
     Surfaces8 {
@@ -217,6 +221,7 @@ pub fn surfaces8<V: Lanes>(
         mat,
         lit,
         fixed,
+        material: if mixed { None } else { uniform },
     }
 }
 

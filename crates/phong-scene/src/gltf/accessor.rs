@@ -9,8 +9,11 @@
 use gltf::accessor::{sparse::IndexType, DataType, Dimensions};
 use gltf::Accessor;
 
+/// One buffer's bytes, or why they cannot be had (an error only for what reads them).
+pub(crate) type Buffer = Result<Vec<u8>, String>;
+
 /// The bytes of every buffer, indexed like `document.buffers()`.
-pub(crate) type BufferData = [Vec<u8>];
+pub(crate) type BufferData = [Buffer];
 
 /// The bytes of a buffer view, checked to lie inside its buffer.
 pub(crate) fn view_bytes<'b>(
@@ -20,7 +23,9 @@ pub(crate) fn view_bytes<'b>(
     let index = view.buffer().index();
     let data = buffers
         .get(index)
-        .ok_or_else(|| format!("bufferView {} names missing buffer {index}", view.index()))?;
+        .ok_or_else(|| format!("bufferView {} names missing buffer {index}", view.index()))?
+        .as_ref()
+        .map_err(|e| format!("bufferView {}: {e}", view.index()))?;
     let end = view.offset().checked_add(view.length());
     match end {
         Some(end) if end <= data.len() => Ok(&data[view.offset()..end]),

@@ -27,18 +27,38 @@ pub(crate) struct Images<'a> {
     pub base: Option<&'a Path>,
     pub buffers: &'a BufferData,
     pub limits: &'a Limits,
+    /// Per texture, whether it names an image (`source` is optional in glTF 2.0).
+    sourced: Vec<bool>,
     cache: HashMap<(usize, Encoding), Arc<Texture>>,
 }
 
 impl<'a> Images<'a> {
-    /// Images read relative to `base` (`None`: only embedded images).
-    pub fn new(base: Option<&'a Path>, buffers: &'a BufferData, limits: &'a Limits) -> Self {
+    /// The images of `root`, read relative to `base` (`None`: only embedded images).
+    pub fn new(
+        root: &gltf::json::Root,
+        base: Option<&'a Path>,
+        buffers: &'a BufferData,
+        limits: &'a Limits,
+    ) -> Self {
+        let images = root.images.len();
         Images {
             base,
             buffers,
             limits,
+            sourced: root
+                .textures
+                .iter()
+                .map(|t| t.source.value() < images)
+                .collect(),
             cache: HashMap::new(),
         }
+    }
+
+    /// Whether `texture` names an image. One without is valid glTF (an extension such as
+    /// `KHR_texture_basisu` supplies the image), but phong has nothing to read; the gltf
+    /// crate's `Texture::source` would panic on it.
+    pub fn has_source(&self, texture: &gltf::Texture<'_>) -> bool {
+        self.sourced.get(texture.index()).copied().unwrap_or(false)
     }
 
     /// The texture of `texture`'s image, or why it cannot be had.
@@ -47,6 +67,9 @@ impl<'a> Images<'a> {
         texture: &gltf::Texture<'_>,
         encoding: Encoding,
     ) -> Result<Arc<Texture>, String> {
+        if !self.has_source(texture) {
+            return Err(format!("texture {} names no image", texture.index()));
+        }
         let image = texture.source();
         let key = (image.index(), encoding);
         if let Some(t) = self.cache.get(&key) {

@@ -167,6 +167,14 @@ pub(crate) fn convert(
                 plan.set, plan.set
             ));
         }
+        if !images.has_source(&t) {
+            warnings.push(format!(
+                "{name}: its {what} (texture {}) names no image (`source`; only an extension \
+                 phong does not read would supply one): the map is left out",
+                t.index()
+            ));
+            return None;
+        }
         match images.get(&t, enc) {
             Ok(t) => Some(t),
             Err(e) => {

@@ -1,8 +1,10 @@
 //! glTF 2.0 (`.gltf` with external or embedded buffers and images, and binary `.glb`) into
 //! phong meshes, materials, lights and a camera, through the `gltf` crate.
 //!
-//! The `gltf` crate parses and validates the JSON ([`gltf::Gltf::from_slice`]); everything it
-//! does not check is checked here: accessors are read by hand with every range checked
+//! The `gltf` crate parses and validates the JSON, its validation run by [`document`] less the
+//! errors glTF 2.0 does not make errors (an accessor without `bufferView`, …), with light
+//! repairs of JSON its schema cannot read ([`repair`]); everything it does not check is
+//! checked here: accessors are read by hand with every range checked
 //! ([`accessor`]), indices against the vertex count, values for finiteness, the node hierarchy
 //! for cycles ([`nodes`]), and the triangle count against the [`Limits`] before any vertex is
 //! read. The crate is also run under `catch_unwind`: a panic inside it is reported as a broken
@@ -11,11 +13,13 @@
 //! (MikkTSpace for normal maps).
 
 mod accessor;
+mod document;
 mod geometry;
 mod images;
 mod material;
 mod nodes;
 mod punctual;
+mod repair;
 pub(crate) mod tangents;
 
 pub use images::MAX_TEXTURE_SIDE;
@@ -31,8 +35,6 @@ use phong_model::{Camera, Light, Limits, Material, Mesh};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
 
-/// The size of a GLB header: magic, version, length.
-const GLB_HEADER: usize = 12;
 /// Bytes of memory one vertex attribute element may take, for the element limit.
 const BYTES_PER_ELEMENT: u64 = 16;
 
@@ -68,20 +70,6 @@ pub(crate) fn load_gltf(path: &Path, options: &GltfOptions<'_>) -> Result<GltfMo
     let file = options.display;
     let broken = |m: String| ObjError::Broken(Location::file(file), m);
     let bytes = std::fs::read(path).map_err(ObjError::Io)?;
-    if bytes.starts_with(b"glTF") {
-        // The gltf crate subtracts the header size from the declared length unchecked.
-        let declared = bytes
-            .get(8..GLB_HEADER)
-            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize);
-        match declared {
-            Some(n) if n >= GLB_HEADER => {}
-            _ => {
-                return Err(broken(
-                    "is a GLB whose header is truncated or declares a length under 12 bytes".into(),
-                ))
-            }
-        }
-    }
     let base = path.parent();
     let result = catch_unwind(AssertUnwindSafe(|| parse(&bytes, base, options)));
     match result {
@@ -107,43 +95,6 @@ impl From<String> for Failure {
     }
 }
 
-/// The bytes of every buffer, each checked to hold its declared `byteLength`.
-fn buffers(
-    document: &gltf::Document,
-    blob: Option<Vec<u8>>,
-    base: Option<&Path>,
-) -> Result<Vec<Vec<u8>>, String> {
-    let mut blob = blob;
-    let mut out = Vec::new();
-    for b in document.buffers() {
-        let what = format!("buffer {}", b.index());
-        let data = match b.source() {
-            gltf::buffer::Source::Bin => blob.take().ok_or_else(|| {
-                format!("{what} refers to the GLB's BIN chunk, which is missing or already used")
-            })?,
-            gltf::buffer::Source::Uri(uri) => {
-                let shown = if uri.starts_with("data:") {
-                    "data: URI"
-                } else {
-                    uri
-                };
-                gltf::buffer::Data::from_source(gltf::buffer::Source::Uri(uri), base)
-                    .map_err(|e| format!("{what} `{shown}`: cannot be read: {e}"))?
-                    .0
-            }
-        };
-        if data.len() < b.length() {
-            return Err(format!(
-                "{what}: holds {} bytes, less than its byteLength {}",
-                data.len(),
-                b.length()
-            ));
-        }
-        out.push(data);
-    }
-    Ok(out)
-}
-
 /// The whole load, inside `catch_unwind`.
 fn parse(
     bytes: &[u8],
@@ -151,11 +102,11 @@ fn parse(
     options: &GltfOptions<'_>,
 ) -> Result<GltfModel, Failure> {
     let file = options.display;
-    let invalid = |e: gltf::Error| format!("is not valid glTF: {e}");
-    let gltf = gltf::Gltf::from_slice_without_validation(bytes).map_err(invalid)?;
-    attribute_indices(gltf.document.as_json())?;
-    let document = gltf::Document::from_json(gltf.document.into_json()).map_err(invalid)?;
-    let data = buffers(&document, gltf.blob, base)?;
+    let document::Parsed {
+        document,
+        buffers: data,
+        mut notes,
+    } = document::parse(bytes, base)?;
     let limits = options.limits;
     let max_elements = (limits.max_memory_bytes / BYTES_PER_ELEMENT)
         .min(limits.max_triangles.saturating_mul(3)) as usize;
@@ -170,8 +121,7 @@ fn parse(
     limits
         .check_triangles(options.triangles_before.saturating_add(total))
         .map_err(Failure::Limit)?;
-    let mut notes = Vec::new();
-    let mut images = images::Images::new(base, &data, limits);
+    let mut images = images::Images::new(document.as_json(), base, &data, limits);
     let mut materials = Vec::new();
     let mut plans = Vec::new();
     let mut sided = Vec::new();
@@ -226,6 +176,13 @@ fn parse(
             .lights()
             .and_then(|mut ls| ls.nth(*l))
             .ok_or_else(|| format!("node {node} names light {l}, which does not exist"))?;
+        if !known_light_type(&document, *l) {
+            notes.push(format!(
+                "light {l} (node {node}) is of a type KHR_lights_punctual does not define; \
+                 it is left out"
+            ));
+            continue;
+        }
         out.lights.push(punctual::light(&light, world)?);
     }
     out.camera = pick_camera(&document, &instances, options.camera, &mut notes)?;
@@ -233,24 +190,17 @@ fn parse(
     Ok(out)
 }
 
-/// Every accessor a primitive names exists: the gltf crate's validation indexes them
-/// unchecked (a file naming a missing POSITION accessor would make it panic).
-fn attribute_indices(root: &gltf::json::Root) -> Result<(), String> {
-    let count = root.accessors.len();
-    for (m, mesh) in root.meshes.iter().enumerate() {
-        for (p, primitive) in mesh.primitives.iter().enumerate() {
-            for (semantic, index) in &primitive.attributes {
-                if index.value() >= count {
-                    return Err(format!(
-                        "mesh {m} primitive {p}: attribute {semantic:?} names accessor {}, \
-                         but there are {count}",
-                        index.value()
-                    ));
-                }
-            }
-        }
-    }
-    Ok(())
+/// Whether light `l` has a type the `gltf` crate knows (validation lets unknown ones through
+/// for phong to skip; the crate's `Light::kind` would panic on them).
+fn known_light_type(document: &gltf::Document, l: usize) -> bool {
+    let lights = document
+        .as_json()
+        .extensions
+        .as_ref()
+        .and_then(|e| e.khr_lights_punctual.as_ref());
+    lights
+        .and_then(|ls| ls.lights.get(l))
+        .is_some_and(|light| matches!(light.type_, gltf::json::validation::Checked::Valid(_)))
 }
 
 /// The camera `wanted` (an index into the file's `cameras`), else the first one a node places.

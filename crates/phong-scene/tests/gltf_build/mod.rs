@@ -104,6 +104,30 @@ impl Buffer {
             .flat_map(|v| v.to_le_bytes())
             .collect();
         let view = self.view(&bytes);
+        let sparse = self.sparse(replaced);
+        self.accessor(format!(
+            r#"{{"bufferView":{view},"componentType":{FLOAT},"count":{},"type":"VEC3"{extra},
+               {sparse}}}"#,
+            base.len()
+        ))
+    }
+
+    /// A `VEC3` position accessor of `count` elements without a `bufferView` (zeros, as glTF
+    /// says) and the elements `replaced` substituted by a sparse accessor; its index.
+    pub fn sparse_zeros_vec3(&mut self, count: usize, replaced: &[(u32, [f32; 3])]) -> usize {
+        let mut all = vec![[0.0; 3]; count];
+        for &(i, v) in replaced {
+            all[i as usize] = v;
+        }
+        let extra = bounds(&all);
+        let sparse = self.sparse(replaced);
+        self.accessor(format!(
+            r#"{{"componentType":{FLOAT},"count":{count},"type":"VEC3"{extra},{sparse}}}"#
+        ))
+    }
+
+    /// The `"sparse"` member substituting `replaced` (index, value), its views appended.
+    fn sparse(&mut self, replaced: &[(u32, [f32; 3])]) -> String {
         let idx: Vec<u8> = replaced.iter().flat_map(|r| r.0.to_le_bytes()).collect();
         let idx_view = self.view(&idx);
         let vals: Vec<u8> = replaced
@@ -112,13 +136,11 @@ impl Buffer {
             .flat_map(|v| v.to_le_bytes())
             .collect();
         let val_view = self.view(&vals);
-        self.accessor(format!(
-            r#"{{"bufferView":{view},"componentType":{FLOAT},"count":{},"type":"VEC3"{extra},
-               "sparse":{{"count":{},"indices":{{"bufferView":{idx_view},"componentType":{UNSIGNED_INT}}},
-               "values":{{"bufferView":{val_view}}}}}}}"#,
-            base.len(),
+        format!(
+            r#""sparse":{{"count":{},"indices":{{"bufferView":{idx_view},"componentType":{UNSIGNED_INT}}},
+               "values":{{"bufferView":{val_view}}}}}"#,
             replaced.len()
-        ))
+        )
     }
 
     fn accessor(&mut self, json: String) -> usize {

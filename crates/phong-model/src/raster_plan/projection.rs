@@ -1,11 +1,14 @@
 //! How a shadow map looks at the scene: orthographic along a directional light's rays, or a
 //! square perspective frustum from a spot light or from a point light (one per cube face).
 //!
-//! Like the camera ([`crate::view`]), clip space is chosen so that `x/w`, `y/w` are texel
-//! coordinates (centres at +0.5, `y` down) and `z/w` is a depth key that is affine over the map
-//! and larger nearer the light: `1/z` for perspective, `−z` for orthographic.
+//! Two clip spaces are given for the same projection, one per back end. The CPU rasterizer's
+//! ([`Projection::clip`]) has `x/w`, `y/w` in texel coordinates (centres at +0.5, `y` down) and
+//! `z/w` a key affine over the map and larger nearer the light: `1/z` for perspective, `−z`
+//! for orthographic ([`Projection::key`]). wgpu's ([`Projection::ndc_from_world`]) has `x, y`
+//! in normalized device coordinates over the map and depth `znear / z` (perspective) or
+//! `1 − z / range` (orthographic), also larger nearer.
 
-use glam::{Vec3, Vec4};
+use glam::{Mat4, Vec3, Vec4};
 
 /// A shadow map's projection.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,6 +25,9 @@ pub enum Projection {
         f: Vec3,
         /// Texels per world unit.
         scale: f32,
+        /// A depth beyond every bounded surface (wgpu's depth `1 − z / range` stays above 0,
+        /// the cleared "nothing here" value).
+        range: f32,
     },
     /// A square frustum from `eye` along `f`.
     Persp {
@@ -49,7 +55,7 @@ pub fn basis(f: Vec3) -> (Vec3, Vec3) {
 }
 
 impl Projection {
-    /// Clip coordinates of `p` on a `size × size` map.
+    /// The CPU rasterizer's clip coordinates of `p` on a `size × size` map.
     #[inline]
     pub fn clip(&self, p: Vec3, size: u32) -> Vec4 {
         match *self {
@@ -59,6 +65,7 @@ impl Projection {
                 u,
                 f,
                 scale,
+                ..
             } => {
                 let r = p - origin;
                 Vec4::new(r.dot(s) * scale, -r.dot(u) * scale, -r.dot(f), 1.0)
@@ -76,6 +83,48 @@ impl Projection {
                 let c = 0.5 * size as f32;
                 let k = c / tan_half;
                 Vec4::new(c * z + k * x, c * z - k * y, 1.0, z)
+            }
+        }
+    }
+
+    /// World to wgpu clip space for a `size × size` map: `x, y` over the map (y up), depth
+    /// `znear / z` (perspective) or `1 − z / range` (orthographic), larger nearer the light.
+    pub fn ndc_from_world(&self, size: u32) -> Mat4 {
+        match *self {
+            Projection::Ortho {
+                origin,
+                s,
+                u,
+                f,
+                scale,
+                range,
+            } => {
+                // Texel x = r·s·scale → x_ndc = 2x/size − 1; texel y = −r·u·scale (down)
+                // → y_ndc = 1 − 2y/size.
+                let k = 2.0 * scale / size as f32;
+                let m = Mat4::from_cols(
+                    Vec4::new(k, 0.0, 0.0, 0.0),
+                    Vec4::new(0.0, k, 0.0, 0.0),
+                    Vec4::new(0.0, 0.0, -1.0 / range, 0.0),
+                    Vec4::new(-1.0, 1.0, 1.0, 1.0),
+                );
+                m * super::view_from_world(origin, s, u, f)
+            }
+            Projection::Persp {
+                eye,
+                s,
+                u,
+                f,
+                tan_half,
+                znear,
+            } => {
+                let m = Mat4::from_cols(
+                    Vec4::new(1.0 / tan_half, 0.0, 0.0, 0.0),
+                    Vec4::new(0.0, 1.0 / tan_half, 0.0, 0.0),
+                    Vec4::new(0.0, 0.0, 0.0, 1.0),
+                    Vec4::new(0.0, 0.0, znear, 0.0),
+                );
+                m * super::view_from_world(eye, s, u, f)
             }
         }
     }
@@ -110,6 +159,7 @@ impl Projection {
                 u,
                 f,
                 scale,
+                ..
             } => (origin + (x / scale) * s - (y / scale) * u, f),
             Projection::Persp {
                 eye,
@@ -126,7 +176,7 @@ impl Projection {
         }
     }
 
-    /// The depth key of depth `z` (what the map stores: larger is nearer).
+    /// The CPU map's depth key of depth `z` (larger is nearer).
     #[inline]
     pub fn key(&self, z: f32) -> f32 {
         match self {
@@ -135,7 +185,7 @@ impl Projection {
         }
     }
 
-    /// The depth a stored key stands for (`+∞` where nothing was drawn).
+    /// The depth a CPU map's key stands for (`+∞` where nothing was drawn).
     #[inline]
     pub fn depth_of_key(&self, key: f32) -> f32 {
         match self {
@@ -150,7 +200,7 @@ impl Projection {
         }
     }
 
-    /// The key an empty map holds.
+    /// The key an empty CPU map holds.
     pub fn empty_key(&self) -> f32 {
         match self {
             Projection::Ortho { .. } => f32::NEG_INFINITY,
@@ -224,12 +274,10 @@ impl Projection {
 mod tests {
     use super::*;
 
-    /// A point on a texel's ray projects to that texel's centre, at the ray's depth.
-    #[test]
-    fn texel_rays_project_back() {
+    fn projections() -> [Projection; 2] {
         let f = Vec3::new(0.3, -1.0, 0.2).normalize();
         let (s, u) = basis(f);
-        let projs = [
+        [
             Projection::Persp {
                 eye: Vec3::new(1.0, 5.0, 0.0),
                 s,
@@ -244,9 +292,15 @@ mod tests {
                 u,
                 f,
                 scale: 40.0,
+                range: 10.0,
             },
-        ];
-        for p in projs {
+        ]
+    }
+
+    /// A point on a texel's ray projects to that texel's centre, at the ray's depth.
+    #[test]
+    fn texel_rays_project_back() {
+        for p in projections() {
             for (i, j) in [(0, 0), (37, 100), (255, 255)] {
                 let (o, d) = p.texel_ray(i, j, 256);
                 let q = o + 2.5 * d;
@@ -260,6 +314,24 @@ mod tests {
                     "{p:?} {i} {j} {c}"
                 );
                 assert!((p.depth(q) - (p.depth(o) + 2.5)).abs() < 1e-4);
+            }
+        }
+    }
+
+    /// The two clip spaces put a point on the same texel: texel `x` is `(x_ndc + 1)·size/2`
+    /// and texel `y` is `(1 − y_ndc)·size/2`.
+    #[test]
+    fn wgpu_clip_space_is_the_cpu_one_in_ndc() {
+        let size = 256;
+        for p in projections() {
+            let m = p.ndc_from_world(size);
+            for (i, j) in [(3, 9), (128, 40), (250, 251)] {
+                let (o, d) = p.texel_ray(i, j, size);
+                let c = m * (o + 1.5 * d).extend(1.0);
+                let x = (c.x / c.w + 1.0) * 0.5 * size as f32;
+                let y = (1.0 - c.y / c.w) * 0.5 * size as f32;
+                assert!((x - (i as f32 + 0.5)).abs() < 2e-2, "{p:?} {i} {x}");
+                assert!((y - (j as f32 + 0.5)).abs() < 2e-2, "{p:?} {j} {y}");
             }
         }
     }

@@ -1,0 +1,167 @@
+//! The highlight floors of `phong_raster::spec_floor` change a result by at most
+//! `NEGLIGIBLE` per light: eight points of one material (the only case the rasterizer uses
+//! floors for) under random point, spot and directional lights, bright ones included, shaded
+//! with and without the floors, for shininess from 1 to 512.
+
+use glam::Vec3;
+use phong_model::light::SpotCone;
+use phong_model::{
+    Attenuation, DirectionalLight, Light, PointLight, ShadingMaterial, SpecularModel, SpotLight,
+    TermMask,
+};
+use phong_raster::shade8::{shade8_masked, Points8};
+use phong_raster::simd::portable::Portable;
+use phong_raster::simd::{Lanes, LANES};
+use phong_raster::spec_floor::{SpecFloors, NEGLIGIBLE};
+
+/// Groups of eight points.
+const GROUPS: usize = 20_000;
+
+/// xorshift64*, as in simd_shade.rs: deterministic, no crate.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f32 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d);
+        (x >> 40) as f32 / (1u64 << 24) as f32
+    }
+    fn range(&mut self, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * self.next()
+    }
+    fn unit(&mut self) -> Vec3 {
+        loop {
+            let v = Vec3::new(
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            );
+            let l = v.length();
+            if l > 0.1 && l <= 1.0 {
+                return v / l;
+            }
+        }
+    }
+    fn color(&mut self, scale: f32) -> Vec3 {
+        Vec3::new(self.next(), self.next(), self.next()) * scale
+    }
+}
+
+fn lights(r: &mut Rng) -> Vec<Light> {
+    (0..6)
+        .map(|k| {
+            // Up to 40× brighter than white: the floors must scale with the light.
+            let (d, s) = (r.color(40.0), r.color(40.0));
+            let attenuation = Attenuation {
+                coefficients: [r.range(0.05, 1.0), r.range(0.0, 0.3), r.range(0.0, 0.1)],
+                range: None,
+            };
+            let position = Vec3::new(r.range(-5.0, 5.0), r.range(-5.0, 5.0), r.range(-5.0, 5.0));
+            match k % 3 {
+                0 => Light::Point(PointLight {
+                    position,
+                    diffuse: d,
+                    specular: s,
+                    ambient: Vec3::ZERO,
+                    attenuation,
+                }),
+                1 => Light::Directional(DirectionalLight {
+                    direction: r.unit(),
+                    diffuse: d,
+                    specular: s,
+                    ambient: Vec3::ZERO,
+                }),
+                _ => Light::Spot(SpotLight {
+                    position,
+                    direction: (-position + r.unit() * 2.0).normalize(),
+                    diffuse: d,
+                    specular: s,
+                    ambient: Vec3::ZERO,
+                    attenuation,
+                    cone: SpotCone::new(r.range(20.0, 90.0).to_radians()),
+                }),
+            }
+        })
+        .collect()
+}
+
+/// The largest difference, in units of `NEGLIGIBLE · lights`, between shading with and
+/// without floors, over the random groups; and how many groups differ at all.
+fn worst(model: SpecularModel) -> (f64, usize) {
+    let mut r = Rng(7 + model as u64);
+    let (mut worst, mut differing) = (0.0f64, 0);
+    let mut table = SpecFloors::default();
+    for _ in 0..GROUPS {
+        let lights = lights(&mut r);
+        let m = ShadingMaterial {
+            ambient: Vec3::ZERO,
+            // No diffuse colour: the result is the highlights alone, so what a skip drops is
+            // not lost in the rounding of a larger sum.
+            diffuse: Vec3::ZERO,
+            specular: r.color(1.0),
+            shininess: [1.0, 8.0, 32.0, 128.0, 512.0][(r.next() * 5.0) as usize % 5],
+            emission: Vec3::ZERO,
+        };
+        table.update(std::slice::from_ref(&m), &lights);
+        let mut pts = Points8::default();
+        for lane in 0..LANES {
+            let (p, n, v) = (r.color(4.0) - 2.0, r.unit(), r.unit());
+            for (dst, x) in [
+                (&mut pts.position, p),
+                (&mut pts.normal, n),
+                (&mut pts.view, v),
+            ] {
+                dst[0][lane] = x.x;
+                dst[1][lane] = x.y;
+                dst[2][lane] = x.z;
+            }
+            pts.two_sided[lane] = true;
+        }
+        let (g, mat) = (
+            pts.geometry::<Portable>(),
+            phong_raster::shade8::Mat8::splat(&m),
+        );
+        let one = &mut |_, _: &_, _: &_, _| Portable::splat(1.0);
+        let mask = TermMask::ALL;
+        let exact = shade8_masked::<Portable>(&g, &mat, &lights, model, &mask, &[], one);
+        let floored = shade8_masked::<Portable>(&g, &mat, &lights, model, &mask, table.of(0), one);
+        let (e, f) = (
+            [exact.x, exact.y, exact.z],
+            [floored.x, floored.y, floored.z],
+        );
+        for c in 0..3 {
+            for (a, b) in e[c].to_array().iter().zip(f[c].to_array()) {
+                let d = (*a as f64 - b as f64).abs();
+                differing += (d > 0.0) as usize;
+                worst = worst.max(d / (NEGLIGIBLE as f64 * lights.len() as f64));
+            }
+        }
+    }
+    (worst, differing)
+}
+
+/// Phong: every difference is within the bound, and the floors did skip terms.
+#[test]
+fn floors_drop_only_negligible_phong_terms() {
+    let (w, n) = worst(SpecularModel::Phong);
+    eprintln!("worst {w} of the bound, {n} differing channels");
+    assert!(w <= 1.0, "a skipped term was {w} times the bound");
+    assert!(
+        n > 0,
+        "no group skipped a highlight: the floors are not used"
+    );
+}
+
+/// Blinn-Phong likewise.
+#[test]
+fn floors_drop_only_negligible_blinn_terms() {
+    let (w, n) = worst(SpecularModel::Blinn);
+    eprintln!("worst {w} of the bound, {n} differing channels");
+    assert!(w <= 1.0, "a skipped term was {w} times the bound");
+    assert!(
+        n > 0,
+        "no group skipped a highlight: the floors are not used"
+    );
+}
