@@ -1,5 +1,6 @@
 //! `phong render --passes`: the lighting passes add up to the main image (the tracer, a
-//! scene with a mirror, glass, emission, two lights and ambient, anti-aliased), the data
+//! scene with a mirror, glass, emission, two lights and ambient, anti-aliased; and the same
+//! scene with the rasterizer and the GPU back end), the data
 //! passes hold the first hit's normal and distance, and bad pass lists are refused.
 
 mod common;
@@ -155,6 +156,70 @@ fn lighting_passes_sum_to_the_image() {
     ];
     let parts: Vec<FloatImage> = lights.iter().map(|n| read(n)).collect();
     assert_sums(&whole, &parts, "lights");
+}
+
+/// The same two partitions with the rasterizer and the GPU back end (local illumination:
+/// their reflection and transmission passes are black, and the rest still sums to the image).
+/// The GPU part is skipped, saying why, where no adapter exists (unless PHONG_REQUIRE_GPU=1).
+#[test]
+fn lighting_passes_sum_with_every_back_end() {
+    let names = "emission,ambient,diffuse,specular,reflection,transmission,light:1,light:2,light:3";
+    for backend in ["raster", "gpu"] {
+        let dir = tempfile::tempdir().expect("a temp dir");
+        let scene = dir.path().join("scene.toml");
+        std::fs::write(&scene, SCENE).expect("write the scene");
+        let out = dir.path().join("out.exr");
+        let o = phong(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--quiet",
+            "--backend",
+            backend,
+            "--samples",
+            "4",
+            "--passes",
+            names,
+        ]);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        let require = std::env::var("PHONG_REQUIRE_GPU").as_deref() == Ok("1");
+        if backend == "gpu" && !o.status.success() && stderr.contains("no GPU adapter") && !require
+        {
+            println!("skipped the gpu back end: {}", stderr.trim());
+            continue;
+        }
+        assert!(o.status.success(), "{backend}: {stderr}");
+        let read = |n: &str| read_exr(&dir.path().join(format!("out.{n}.exr")));
+        let whole = read_exr(&out);
+        for (what, group) in [
+            (
+                "terms",
+                [
+                    "emission",
+                    "ambient",
+                    "diffuse",
+                    "specular",
+                    "reflection",
+                    "transmission",
+                ],
+            ),
+            (
+                "lights",
+                [
+                    "light1",
+                    "light2",
+                    "light3",
+                    "emission",
+                    "reflection",
+                    "transmission",
+                ],
+            ),
+        ] {
+            let parts: Vec<FloatImage> = group.iter().map(|n| read(n)).collect();
+            assert_sums(&whole, &parts, &format!("{backend} {what}"));
+        }
+    }
 }
 
 /// A unit sphere at the origin seen from (0, 0, 5) (fov 45°): the ray through the centre of

@@ -13,6 +13,9 @@ use phong_model::{
 use phong_raster::shade8::{shade_points_at, Points8};
 use phong_raster::simd::Level;
 
+mod common;
+use common::rng::Rng;
+
 /// The largest relative difference allowed.
 const MAX_RELATIVE: f32 = 1e-4;
 /// Below this, differences are measured against it instead of the value.
@@ -20,33 +23,8 @@ const FLOOR: f32 = 1e-3;
 /// Groups of eight points per check.
 const GROUPS: usize = 20_000;
 
-/// A small deterministic generator (xorshift64*), so the test needs no crate and never changes.
-struct Rng(u64);
-
+/// The test's own draws on top of the shared generator.
 impl Rng {
-    fn next(&mut self) -> f32 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d);
-        (x >> 40) as f32 / (1u64 << 24) as f32
-    }
-    fn range(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * self.next()
-    }
-    fn unit(&mut self) -> Vec3 {
-        loop {
-            let v = Vec3::new(
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-            );
-            let l = v.length();
-            if l > 0.1 && l <= 1.0 {
-                return v / l;
-            }
-        }
-    }
     fn color(&mut self) -> Vec3 {
         Vec3::new(self.next(), self.next(), self.next())
     }

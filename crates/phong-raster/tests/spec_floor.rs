@@ -14,36 +14,14 @@ use phong_raster::simd::portable::Portable;
 use phong_raster::simd::{Lanes, LANES};
 use phong_raster::spec_floor::{SpecFloors, NEGLIGIBLE};
 
+mod common;
+use common::rng::Rng;
+
 /// Groups of eight points.
 const GROUPS: usize = 20_000;
 
-/// xorshift64*, as in simd_shade.rs: deterministic, no crate.
-struct Rng(u64);
-
+/// The test's own draw on top of the shared generator.
 impl Rng {
-    fn next(&mut self) -> f32 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d);
-        (x >> 40) as f32 / (1u64 << 24) as f32
-    }
-    fn range(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * self.next()
-    }
-    fn unit(&mut self) -> Vec3 {
-        loop {
-            let v = Vec3::new(
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-            );
-            let l = v.length();
-            if l > 0.1 && l <= 1.0 {
-                return v / l;
-            }
-        }
-    }
     fn color(&mut self, scale: f32) -> Vec3 {
         Vec3::new(self.next(), self.next(), self.next()) * scale
     }

@@ -4,13 +4,13 @@
 //! integers written as decimals, scenes without `nodes`, bytes after a GLB's declared length.
 //! Every file but the shared sample is written by the test into a temporary folder.
 
+mod common;
 mod gltf_build;
 
+use common::assets;
 use glam::Vec3;
-use gltf_build::{write, Buffer, TRIANGLE};
-use phong_model::{Mesh, Object, Scene};
+use gltf_build::{first_mesh, write, Buffer, TRIANGLE};
 use phong_scene::{load, LoadOptions, Loaded};
-use std::path::{Path, PathBuf};
 
 /// GLB chunks are padded to 4 bytes (JSON with spaces).
 const GLB_ALIGN: usize = 4;
@@ -20,18 +20,6 @@ fn load_json(name: &str, json: &str) -> Result<Loaded, String> {
     let dir = tempfile::tempdir().expect("a temporary folder");
     let path = write(dir.path(), name, json);
     load(&path, &LoadOptions::default()).map_err(|e| e.to_string())
-}
-
-/// The first mesh of a scene.
-fn first_mesh(scene: &Scene) -> &Mesh {
-    scene
-        .objects
-        .iter()
-        .find_map(|o| match o {
-            Object::Mesh(m) => Some(m.as_ref()),
-            _ => None,
-        })
-        .expect("the scene has a mesh")
 }
 
 /// Whether some warning of `loaded` contains `text`.
@@ -60,17 +48,6 @@ fn an_accessor_without_buffer_view_is_zeros_then_sparse() {
     let mesh = first_mesh(&loaded.scene);
     let corners = mesh.triangles[0].map(|i| mesh.positions[i as usize]);
     assert_eq!(corners, TRIANGLE.map(Vec3::from_array));
-}
-
-/// The shared assets, or `None` (with a message) where they are missing.
-fn assets() -> Option<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/assets");
-    if root.is_dir() {
-        Some(root)
-    } else {
-        eprintln!("skipped: {} is missing", root.display());
-        None
-    }
 }
 
 /// `non_sparse_accessor_without_buffer_view.gltf` (gltf-rs tests): its index accessor has no

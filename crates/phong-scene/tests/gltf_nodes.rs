@@ -5,8 +5,8 @@
 mod gltf_build;
 
 use glam::Vec3;
-use gltf_build::{write, Buffer, TRIANGLE};
-use phong_model::{Mesh, Object, Scene};
+use gltf_build::{first_mesh, write, Buffer, TRIANGLE};
+use phong_model::Scene;
 use phong_scene::{load, LoadOptions, SceneError};
 use std::path::Path;
 
@@ -18,18 +18,6 @@ fn load_json(name: &str, json: &str, options: &LoadOptions) -> Result<Scene, Sce
     let dir = tempfile::tempdir().expect("a temporary folder");
     let path = write(dir.path(), name, json);
     load(&path, options).map(|l| l.scene)
-}
-
-/// The first mesh of a scene.
-fn first_mesh(scene: &Scene) -> &Mesh {
-    scene
-        .objects
-        .iter()
-        .find_map(|o| match o {
-            Object::Mesh(m) => Some(m.as_ref()),
-            _ => None,
-        })
-        .expect("the scene has a mesh")
 }
 
 fn assert_close(got: Vec3, want: Vec3) {

@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod compare;
+pub mod rng;
 
 use phong_model::light::SpotCone;
 use phong_model::{

@@ -3,6 +3,7 @@
 
 #![allow(dead_code)] // Each test file uses the part of the builder it needs.
 
+use phong_model::{Mesh, Object, Scene};
 use std::path::{Path, PathBuf};
 
 /// `componentType` FLOAT.
@@ -196,4 +197,16 @@ pub fn write(dir: &Path, name: &str, json: &str) -> PathBuf {
     let path = dir.join(name);
     std::fs::write(&path, json).expect("the temporary folder is writable");
     path
+}
+
+/// The first mesh of a scene.
+pub fn first_mesh(scene: &Scene) -> &Mesh {
+    scene
+        .objects
+        .iter()
+        .find_map(|o| match o {
+            Object::Mesh(m) => Some(m.as_ref()),
+            _ => None,
+        })
+        .expect("the scene has a mesh")
 }
