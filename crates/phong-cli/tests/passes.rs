@@ -7,7 +7,7 @@ mod common;
 
 use common::{read_exr, FloatImage};
 use std::path::Path;
-use std::process::Command;
+use std::process::{Command, Output};
 
 /// A mirror, a glass ball and an emitting ball on a floor; an ambient light and two point
 /// lights; a coloured background (owned by the emission pass).
@@ -88,6 +88,12 @@ fn phong(args: &[&str]) -> std::process::Output {
 
 /// Renders `scene_text` to `dir/out.exr` with `--passes passes` and `extra`.
 fn render(dir: &Path, scene_text: &str, passes: &str, extra: &[&str]) {
+    let o = try_render(dir, scene_text, passes, extra);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+/// [`render`], returning what the command did.
+fn try_render(dir: &Path, scene_text: &str, passes: &str, extra: &[&str]) -> Output {
     let scene = dir.join("scene.toml");
     std::fs::write(&scene, scene_text).expect("write the scene");
     let out = dir.join("out.exr");
@@ -101,8 +107,45 @@ fn render(dir: &Path, scene_text: &str, passes: &str, extra: &[&str]) {
         passes,
     ];
     args.extend_from_slice(extra);
-    let o = phong(&args);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    phong(&args)
+}
+
+/// The passes both partitions need: every lighting pass and each light's.
+const PARTITION: &str =
+    "emission,ambient,diffuse,specular,reflection,transmission,light:1,light:2,light:3";
+
+/// Asserts that both partitions in `dir` (the terms; the lights with emission, reflection and
+/// transmission) sum to `dir/out.exr`.
+fn assert_partitions(dir: &Path, what: &str) {
+    let read = |n: &str| read_exr(&dir.join(format!("out.{n}.exr")));
+    let whole = read_exr(&dir.join("out.exr"));
+    for (group, names) in [
+        (
+            "terms",
+            [
+                "emission",
+                "ambient",
+                "diffuse",
+                "specular",
+                "reflection",
+                "transmission",
+            ],
+        ),
+        (
+            "lights",
+            [
+                "light1",
+                "light2",
+                "light3",
+                "emission",
+                "reflection",
+                "transmission",
+            ],
+        ),
+    ] {
+        let parts: Vec<FloatImage> = names.iter().map(|n| read(n)).collect();
+        assert_sums(&whole, &parts, &format!("{what} {group}"));
+    }
 }
 
 /// Asserts that the per-pixel sum of `parts` equals `whole` within the tolerance.
@@ -132,30 +175,8 @@ fn assert_sums(whole: &FloatImage, parts: &[FloatImage], what: &str) {
 #[test]
 fn lighting_passes_sum_to_the_image() {
     let dir = tempfile::tempdir().expect("a temp dir");
-    let names = "emission,ambient,diffuse,specular,reflection,transmission,light:1,light:2,light:3";
-    render(dir.path(), SCENE, names, &["--samples", "4"]);
-    let read = |n: &str| read_exr(&dir.path().join(format!("out.{n}.exr")));
-    let whole = read_exr(&dir.path().join("out.exr"));
-    let channels = [
-        "emission",
-        "ambient",
-        "diffuse",
-        "specular",
-        "reflection",
-        "transmission",
-    ];
-    let parts: Vec<FloatImage> = channels.iter().map(|n| read(n)).collect();
-    assert_sums(&whole, &parts, "terms");
-    let lights = [
-        "light1",
-        "light2",
-        "light3",
-        "emission",
-        "reflection",
-        "transmission",
-    ];
-    let parts: Vec<FloatImage> = lights.iter().map(|n| read(n)).collect();
-    assert_sums(&whole, &parts, "lights");
+    render(dir.path(), SCENE, PARTITION, &["--samples", "4"]);
+    assert_partitions(dir.path(), "trace");
 }
 
 /// The same two partitions with the rasterizer and the GPU back end (local illumination:
@@ -163,62 +184,19 @@ fn lighting_passes_sum_to_the_image() {
 /// The GPU part is skipped, saying why, where no adapter exists (unless PHONG_REQUIRE_GPU=1).
 #[test]
 fn lighting_passes_sum_with_every_back_end() {
-    let names = "emission,ambient,diffuse,specular,reflection,transmission,light:1,light:2,light:3";
+    let require = std::env::var("PHONG_REQUIRE_GPU").as_deref() == Ok("1");
     for backend in ["raster", "gpu"] {
         let dir = tempfile::tempdir().expect("a temp dir");
-        let scene = dir.path().join("scene.toml");
-        std::fs::write(&scene, SCENE).expect("write the scene");
-        let out = dir.path().join("out.exr");
-        let o = phong(&[
-            "render",
-            scene.to_str().unwrap(),
-            "-o",
-            out.to_str().unwrap(),
-            "--quiet",
-            "--backend",
-            backend,
-            "--samples",
-            "4",
-            "--passes",
-            names,
-        ]);
+        let extra = ["--backend", backend, "--samples", "4"];
+        let o = try_render(dir.path(), SCENE, PARTITION, &extra);
         let stderr = String::from_utf8_lossy(&o.stderr);
-        let require = std::env::var("PHONG_REQUIRE_GPU").as_deref() == Ok("1");
         if backend == "gpu" && !o.status.success() && stderr.contains("no GPU adapter") && !require
         {
             println!("skipped the gpu back end: {}", stderr.trim());
             continue;
         }
         assert!(o.status.success(), "{backend}: {stderr}");
-        let read = |n: &str| read_exr(&dir.path().join(format!("out.{n}.exr")));
-        let whole = read_exr(&out);
-        for (what, group) in [
-            (
-                "terms",
-                [
-                    "emission",
-                    "ambient",
-                    "diffuse",
-                    "specular",
-                    "reflection",
-                    "transmission",
-                ],
-            ),
-            (
-                "lights",
-                [
-                    "light1",
-                    "light2",
-                    "light3",
-                    "emission",
-                    "reflection",
-                    "transmission",
-                ],
-            ),
-        ] {
-            let parts: Vec<FloatImage> = group.iter().map(|n| read(n)).collect();
-            assert_sums(&whole, &parts, &format!("{backend} {what}"));
-        }
+        assert_partitions(dir.path(), backend);
     }
 }
 
