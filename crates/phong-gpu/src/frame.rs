@@ -5,28 +5,10 @@
 //! of samples (the impostor quads).
 
 use crate::layout::{GpuFrame, GpuSphereDraw};
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec4};
 use phong_model::gpu_layout::{specular_code, vec4, GpuTermMask};
-use phong_model::raster_plan::{near_far, view_from_world};
+use phong_model::raster_plan::{near_far, sample_grid, view_from_world, ScreenCamera};
 use phong_model::Scene;
-
-/// Samples added around a sphere's projected rectangle, so rounding never cuts a silhouette.
-const RECT_MARGIN: f64 = 1.0;
-
-/// The ordered supersampling grid of `samples` per pixel: `a` the largest divisor of `n` not
-/// above `√n` (columns), `b = n / a` (rows), as the CPU rasterizer lays them out.
-pub fn sample_grid(samples: u32) -> (u32, u32) {
-    let n = samples.max(1);
-    let mut a = 1;
-    let mut d = 1u32;
-    while d.saturating_mul(d) <= n {
-        if n.is_multiple_of(d) {
-            a = d;
-        }
-        d += 1;
-    }
-    (a, n / a)
-}
 
 /// The frame uniform and the sphere impostors of `scene`'s camera at its resolution.
 pub fn frame(scene: &Scene, shadows: bool) -> (GpuFrame, Vec<GpuSphereDraw>) {
@@ -84,17 +66,18 @@ pub fn frame(scene: &Scene, shadows: bool) -> (GpuFrame, Vec<GpuSphereDraw>) {
         background: vec4(s.background, 0.0),
         mask: GpuTermMask::new(&s.terms).flags,
     };
-    let grid = Grid {
-        e,
-        f,
-        r,
-        u,
-        cx: 0.5 * grid_w as f32,
-        cy: 0.5 * grid_h as f32,
-        t,
-        aspect,
-        gw: grid_w,
-        gh: grid_h,
+    let (cx, cy) = (0.5 * grid_w as f32, 0.5 * grid_h as f32);
+    let grid = ScreenCamera {
+        eye: e,
+        right: r,
+        up: u,
+        forward: f,
+        cx,
+        kx: cx / (t * aspect),
+        cy,
+        ky: cy / t,
+        grid_w,
+        grid_h,
     };
     let draws = spheres
         .iter()
@@ -107,60 +90,4 @@ pub fn frame(scene: &Scene, shadows: bool) -> (GpuFrame, Vec<GpuSphereDraw>) {
         })
         .collect();
     (frame, draws)
-}
-
-/// The camera of the sample grid, for the sphere rectangles.
-struct Grid {
-    e: Vec3,
-    f: Vec3,
-    r: Vec3,
-    u: Vec3,
-    cx: f32,
-    cy: f32,
-    t: f32,
-    aspect: f32,
-    gw: u32,
-    gh: u32,
-}
-
-impl Grid {
-    /// The inclusive sample rectangle `[i0, i1, j0, j1]` bounding a sphere's projection, or
-    /// `None` when it is wholly behind the eye or off screen (phong-raster's `sphere_rect`).
-    fn sphere_rect(&self, center: Vec3, radius: f32) -> Option<[i32; 4]> {
-        let rel = (center - self.e).as_dvec3();
-        let xv = rel.dot(self.r.as_dvec3());
-        let yv = rel.dot(self.u.as_dvec3());
-        let zv = rel.dot(self.f.as_dvec3());
-        let rad = radius as f64;
-        if zv + rad <= 0.0 {
-            return None;
-        }
-        let (gw, gh) = (self.gw as f64, self.gh as f64);
-        let (mut x0, mut x1, mut y0, mut y1) = (0.0, gw, 0.0, gh);
-        if zv - rad > 0.0 {
-            let kx = (self.cx / (self.t * self.aspect)) as f64;
-            let ky = (self.cy / self.t) as f64;
-            let (lo, hi) = tangent_ratios(xv, zv, rad);
-            x0 = self.cx as f64 + kx * lo;
-            x1 = self.cx as f64 + kx * hi;
-            let (lo, hi) = tangent_ratios(yv, zv, rad);
-            y0 = self.cy as f64 - ky * hi;
-            y1 = self.cy as f64 - ky * lo;
-        }
-        let i0 = ((x0 - 0.5 - RECT_MARGIN).ceil()).max(0.0);
-        let i1 = ((x1 - 0.5 + RECT_MARGIN).floor()).min(gw - 1.0);
-        let j0 = ((y0 - 0.5 - RECT_MARGIN).ceil()).max(0.0);
-        let j1 = ((y1 - 0.5 + RECT_MARGIN).floor()).min(gh - 1.0);
-        if !(i0 <= i1 && j0 <= j1) {
-            return None;
-        }
-        Some([i0 as i32, i1 as i32, j0 as i32, j1 as i32])
-    }
-}
-
-/// The range of `a/z` over the disk of radius `r` at `(a, z)`, for a disk wholly at `z > 0`.
-fn tangent_ratios(a: f64, z: f64, r: f64) -> (f64, f64) {
-    let phi = a.atan2(z);
-    let delta = (r / (a * a + z * z).sqrt()).min(1.0).asin();
-    ((phi - delta).tan(), (phi + delta).tan())
 }

@@ -21,16 +21,9 @@ pub struct SampleGrid {
 impl SampleGrid {
     /// The grid for `samples` per pixel (0 is treated as 1).
     pub fn new(samples: u32) -> SampleGrid {
-        let n = samples.max(1);
-        let mut a = 1;
-        let mut d = 1u32;
-        while d.saturating_mul(d) <= n {
-            if n.is_multiple_of(d) {
-                a = d;
-            }
-            d += 1;
-        }
-        SampleGrid { a, b: n / a }
+        // The layout the GPU back end uses too (`phong_model::raster_plan::sample_grid`).
+        let (a, b) = phong_model::raster_plan::sample_grid(samples);
+        SampleGrid { a, b }
     }
 
     /// Samples per pixel, `a · b`.

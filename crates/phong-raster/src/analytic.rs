@@ -13,10 +13,7 @@ use crate::surface::ray_sphere_hit;
 use crate::tiles::TileGrid;
 use crate::view::View;
 use glam::{DVec3, Vec3};
-
-/// Samples added around a sphere's projected rectangle, so that rounding in the bound never
-/// cuts off a silhouette sample (coverage itself is decided per sample, exactly).
-const RECT_MARGIN: f64 = 1.0;
+use phong_model::raster_plan::ScreenCamera;
 
 /// A sphere set up for one frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -154,45 +151,20 @@ fn draw_sphere(view: &View, s: &SphereDraw, t: &mut TileTarget) {
 }
 
 /// The sample rectangle `[i0, i1, j0, j1]` (inclusive, clamped to the grid) that bounds the
-/// projection of a sphere, or `None` when it is wholly behind the eye or off screen.
-///
-/// `x/z` over the sphere ranges over the same values as over its cross-section disk in the
-/// view `xz` plane, whose extremes are the two tangents from the eye: `tan(φ ± δ)` with
-/// `φ = atan2(x, z)` and `sin δ = r / |(x, z)|` (likewise for `y`). A sphere that reaches the
-/// eye's plane (`z − r ≤ 0`) may cover any part of the screen and gets the whole of it.
+/// projection of a sphere, or `None` when it is wholly behind the eye or off screen: the
+/// shared plan's [`ScreenCamera::sphere_rect`], which the GPU back end calls too.
 pub fn sphere_rect(view: &View, center: Vec3, radius: f32) -> Option<[i32; 4]> {
-    let rel = (center - view.rays.eye).as_dvec3();
-    let xv = rel.dot(view.rays.right.as_dvec3());
-    let yv = rel.dot(view.rays.up.as_dvec3());
-    let zv = rel.dot(view.rays.forward.as_dvec3());
-    let r = radius as f64;
-    if zv + r <= 0.0 {
-        return None;
+    ScreenCamera {
+        eye: view.rays.eye,
+        right: view.rays.right,
+        up: view.rays.up,
+        forward: view.rays.forward,
+        cx: view.cx,
+        kx: view.kx,
+        cy: view.cy,
+        ky: view.ky,
+        grid_w: view.grid_w,
+        grid_h: view.grid_h,
     }
-    let (gw, gh) = (view.grid_w as f64, view.grid_h as f64);
-    let (mut x0, mut x1, mut y0, mut y1) = (0.0, gw, 0.0, gh);
-    if zv - r > 0.0 {
-        let (lo, hi) = tangent_ratios(xv, zv, r);
-        x0 = view.cx as f64 + view.kx as f64 * lo;
-        x1 = view.cx as f64 + view.kx as f64 * hi;
-        let (lo, hi) = tangent_ratios(yv, zv, r);
-        y0 = view.cy as f64 - view.ky as f64 * hi;
-        y1 = view.cy as f64 - view.ky as f64 * lo;
-    }
-    // Samples whose centres (i + ½) lie in [x0, x1], widened by the margin.
-    let i0 = ((x0 - 0.5 - RECT_MARGIN).ceil()).max(0.0);
-    let i1 = ((x1 - 0.5 + RECT_MARGIN).floor()).min(gw - 1.0);
-    let j0 = ((y0 - 0.5 - RECT_MARGIN).ceil()).max(0.0);
-    let j1 = ((y1 - 0.5 + RECT_MARGIN).floor()).min(gh - 1.0);
-    if !(i0 <= i1 && j0 <= j1) {
-        return None;
-    }
-    Some([i0 as i32, i1 as i32, j0 as i32, j1 as i32])
-}
-
-/// The range of `a/z` over the disk of radius `r` at `(a, z)`, for a disk wholly at `z > 0`.
-fn tangent_ratios(a: f64, z: f64, r: f64) -> (f64, f64) {
-    let phi = a.atan2(z);
-    let delta = (r / (a * a + z * z).sqrt()).min(1.0).asin();
-    ((phi - delta).tan(), (phi + delta).tan())
+    .sphere_rect(center, radius)
 }
