@@ -158,44 +158,19 @@ impl Pipelines {
                 bind_group_layouts: &[Some(&scene_layout), Some(&shade_layout)],
                 immediate_size: 0,
             });
+        let id_target = [Some(wgpu::ColorTargetState {
+            format: ID_FORMAT,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        })];
         let raster = |vs: &str, fs: &str, topology: wgpu::PrimitiveTopology| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(vs),
-                layout: Some(&vis_layout),
-                vertex: wgpu::VertexState {
-                    module: &vis_module,
-                    entry_point: Some(vs),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology,
-                    cull_mode: None,
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    // Strictly nearer wins, so of two equal keys the first drawn stays, as in
-                    // the CPU rasterizer (planes, then spheres, then triangles).
-                    depth_compare: Some(wgpu::CompareFunction::Greater),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &vis_module,
-                    entry_point: Some(fs),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: ID_FORMAT,
-                        blend: None,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
+            let stage = Stages {
+                module: &vis_module,
+                vs,
+                fs: Some(fs),
+                targets: &id_target,
+            };
+            nearer_wins_pipeline(device, &vis_layout, stage, topology)
         };
         let triangles = raster(
             "triangle_vs",
@@ -253,37 +228,13 @@ fn shadow_pipelines(
         immediate_size: 0,
     });
     let pipeline = |vs: &str, fs: Option<&str>, topology: wgpu::PrimitiveTopology| {
-        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(vs),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some(vs),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState {
-                topology,
-                cull_mode: None,
-                ..Default::default()
-            },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Greater),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: Default::default(),
-            fragment: fs.map(|fs| wgpu::FragmentState {
-                module: &module,
-                entry_point: Some(fs),
-                compilation_options: Default::default(),
-                targets: &[],
-            }),
-            multiview_mask: None,
-            cache: None,
-        })
+        let stage = Stages {
+            module: &module,
+            vs,
+            fs,
+            targets: &[],
+        };
+        nearer_wins_pipeline(device, &layout, stage, topology)
     };
     (
         pipeline(
@@ -297,4 +248,58 @@ fn shadow_pipelines(
             wgpu::PrimitiveTopology::TriangleStrip,
         ),
     )
+}
+
+/// The shader stages of a [`nearer_wins_pipeline`].
+struct Stages<'a> {
+    module: &'a wgpu::ShaderModule,
+    /// The vertex entry point.
+    vs: &'a str,
+    /// The fragment entry point, if any (a depth-only triangle pass has none).
+    fs: Option<&'a str>,
+    /// The colour targets the fragment stage writes.
+    targets: &'a [Option<wgpu::ColorTargetState>],
+}
+
+/// A pipeline drawing with reversed depth (cleared to 0) where strictly nearer (a larger key)
+/// wins, so of two equal keys the first drawn stays, as in the CPU rasterizer (planes, then
+/// spheres, then triangles); no face culling (back faces are decided by the shading pass).
+/// The visibility pass and the shadow maps both draw this way.
+fn nearer_wins_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    stages: Stages,
+    topology: wgpu::PrimitiveTopology,
+) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(stages.vs),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: stages.module,
+            entry_point: Some(stages.vs),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState {
+            topology,
+            cull_mode: None,
+            ..Default::default()
+        },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Greater),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: Default::default(),
+        fragment: stages.fs.map(|fs| wgpu::FragmentState {
+            module: stages.module,
+            entry_point: Some(fs),
+            compilation_options: Default::default(),
+            targets: stages.targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
 }
