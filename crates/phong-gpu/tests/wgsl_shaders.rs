@@ -9,7 +9,10 @@ use phong_gpu::layout::{
 };
 use phong_gpu::pipelines::{shade_source, shadow_source, visibility_source};
 use phong_gpu::vectors::kernel_source;
-use std::mem::{offset_of, size_of};
+
+#[path = "../../phong-model/tests/naga_reflect/mod.rs"]
+mod naga_reflect;
+use naga_reflect::{same_layout, u32_constant};
 
 fn parse(name: &str, src: &str) -> naga::Module {
     let m = naga::front::wgsl::parse_str(src)
@@ -38,31 +41,6 @@ fn shadow_pass_validates() {
 #[test]
 fn vector_kernel_validates() {
     parse("vector kernel", &kernel_source());
-}
-
-fn wgsl_struct(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
-    for (_, ty) in module.types.iter() {
-        if let (Some(n), naga::TypeInner::Struct { members, span }) = (&ty.name, &ty.inner) {
-            if n == name {
-                let fields = members
-                    .iter()
-                    .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
-                    .collect();
-                return (fields, *span);
-            }
-        }
-    }
-    panic!("no WGSL struct {name}");
-}
-
-macro_rules! same_layout {
-    ($m:expr, $ty:ident, [$($field:ident),* $(,)?]) => {{
-        let (wgsl, span) = wgsl_struct(&$m, stringify!($ty));
-        let rust: Vec<(String, u32)> =
-            vec![$((stringify!($field).to_string(), offset_of!($ty, $field) as u32)),*];
-        assert_eq!(wgsl, rust, "field offsets of {}", stringify!($ty));
-        assert_eq!(span as usize, size_of::<$ty>(), "size of {}", stringify!($ty));
-    }};
 }
 
 #[test]
@@ -95,18 +73,6 @@ fn common_struct_offsets_match() {
     same_layout!(m, GpuSphereDraw, [rect, sphere]);
     same_layout!(m, GpuTexture, [info]);
     same_layout!(m, GpuShadowMap, [ndc_from_world, origin, s, u, f, info]);
-}
-
-fn u32_constant(module: &naga::Module, name: &str) -> u32 {
-    let (_, c) = module
-        .constants
-        .iter()
-        .find(|(_, c)| c.name.as_deref() == Some(name))
-        .unwrap_or_else(|| panic!("common.wgsl has no constant {name}"));
-    match module.global_expressions[c.init] {
-        naga::Expression::Literal(naga::Literal::U32(v)) => v,
-        ref other => panic!("{name} is not a u32 literal: {other:?}"),
-    }
 }
 
 /// The triangle info word means the same on both sides (the shading pass reads its material,

@@ -6,7 +6,9 @@ use naga::valid::{Capabilities, ValidationFlags, Validator};
 use phong_model::gpu_layout::{
     self as layout, GpuLight, GpuMaterial, GpuSurfacePoint, GpuTermMask,
 };
-use std::mem::{offset_of, size_of};
+
+mod naga_reflect;
+use naga_reflect::{same_layout, u32_constant};
 
 /// The two hooks `shade.wgsl` leaves to the shader that includes it, as simply as they can be
 /// written, so the file can be validated on its own.
@@ -20,51 +22,12 @@ fn module() -> naga::Module {
     naga::front::wgsl::parse_str(&src).unwrap_or_else(|e| panic!("{}", e.emit_to_string(&src)))
 }
 
-/// `(field name, offset)` of the WGSL struct `name`, and its size.
-fn wgsl_struct(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
-    for (_, ty) in module.types.iter() {
-        if ty.name.as_deref() == Some(name) {
-            if let naga::TypeInner::Struct { members, span } = &ty.inner {
-                let fields = members
-                    .iter()
-                    .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
-                    .collect();
-                return (fields, *span);
-            }
-        }
-    }
-    panic!("shade.wgsl has no struct {name}");
-}
-
-fn u32_constant(module: &naga::Module, name: &str) -> u32 {
-    let (_, c) = module
-        .constants
-        .iter()
-        .find(|(_, c)| c.name.as_deref() == Some(name))
-        .unwrap_or_else(|| panic!("shade.wgsl has no constant {name}"));
-    match module.global_expressions[c.init] {
-        naga::Expression::Literal(naga::Literal::U32(v)) => v,
-        ref other => panic!("{name} is not a u32 literal: {other:?}"),
-    }
-}
-
 #[test]
 fn shade_wgsl_validates() {
     let m = module();
     Validator::new(ValidationFlags::all(), Capabilities::all())
         .validate(&m)
         .unwrap_or_else(|e| panic!("shade.wgsl: {}", e.emit_to_string(layout::SHADE_WGSL)));
-}
-
-/// Checks one struct: the same field names in the same order at the same offsets, same size.
-macro_rules! same_layout {
-    ($m:expr, $ty:ident, [$($field:ident),* $(,)?]) => {{
-        let (wgsl, span) = wgsl_struct(&$m, stringify!($ty));
-        let rust: Vec<(String, u32)> =
-            vec![$((stringify!($field).to_string(), offset_of!($ty, $field) as u32)),*];
-        assert_eq!(wgsl, rust, "field offsets of {}", stringify!($ty));
-        assert_eq!(span as usize, size_of::<$ty>(), "size of {}", stringify!($ty));
-    }};
 }
 
 #[test]
