@@ -110,6 +110,33 @@ impl Points8 {
     }
 }
 
+/// `V_j` of [`shade8_masked`]: `visible(j, n, l, lit)` per lane, for light `j`. Closures
+/// `FnMut(usize, &V3, &V3, Mask) -> V` are one; the back ends' own implementations (structs with
+/// an `#[inline(always)]` method) are always inlined into the SIMD code that calls them, which a
+/// closure, compiled apart without the caller's CPU features when the compiler declines to
+/// inline it, is not.
+pub trait Visibility<V: Lanes> {
+    /// `V_j` in `[0, 1]` per lane, read only in the lanes of `lit`.
+    fn visible(&mut self, j: usize, n: &V3<V>, l: &V3<V>, lit: V::Mask) -> V;
+}
+
+impl<V: Lanes, F: FnMut(usize, &V3<V>, &V3<V>, V::Mask) -> V> Visibility<V> for F {
+    #[inline(always)]
+    fn visible(&mut self, j: usize, n: &V3<V>, l: &V3<V>, lit: V::Mask) -> V {
+        self(j, n, l, lit)
+    }
+}
+
+/// Local illumination: every light visible (`V_j = 1`).
+pub struct Unshadowed;
+
+impl<V: Lanes> Visibility<V> for Unshadowed {
+    #[inline(always)]
+    fn visible(&mut self, _: usize, _: &V3<V>, _: &V3<V>, _: V::Mask) -> V {
+        V::splat(1.0)
+    }
+}
+
 /// `d` and `(a + b·d + c·d²)⁻¹·window` and `1/d` for the distances `d = √d2`, with one
 /// division: `r = 1/(d·q)` gives both `1/d = r·q` and `1/q = r·d`.
 #[inline(always)]
@@ -147,7 +174,7 @@ pub fn shade8<V: Lanes>(
     m: &Mat8<V>,
     lights: &[Light],
     model: SpecularModel,
-    visible: &mut impl FnMut(usize, &V3<V>, &V3<V>, V::Mask) -> V,
+    visible: &mut impl Visibility<V>,
 ) -> V3<V> {
     shade8_masked(g, m, lights, model, &TermMask::ALL, &[], visible)
 }
@@ -168,7 +195,7 @@ pub fn shade8_masked<V: Lanes>(
     model: SpecularModel,
     mask: &TermMask,
     floors: &[f32],
-    visible: &mut impl FnMut(usize, &V3<V>, &V3<V>, V::Mask) -> V,
+    visible: &mut impl Visibility<V>,
 ) -> V3<V> {
     let zero = V::splat(0.0);
     let black = V3::splat(glam::Vec3::ZERO);
@@ -235,7 +262,7 @@ pub fn shade8_masked<V: Lanes>(
         if !lit.any() {
             continue;
         }
-        let vis = visible(j, &n, &l, lit);
+        let vis = visible.visible(j, &n, &l, lit);
         let lit = lit & vis.gt(zero);
         if !lit.any() {
             continue;
@@ -313,9 +340,7 @@ pub fn shade_points_at(
     }
     let _ = level;
     let (g, m) = (pts.geometry::<Portable>(), pts.material::<Portable>());
-    let c = shade8::<Portable>(&g, &m, lights, model, &mut |_, _, _, _| {
-        Portable::splat(1.0)
-    });
+    let c = shade8::<Portable>(&g, &m, lights, model, &mut Unshadowed);
     [c.x.to_array(), c.y.to_array(), c.z.to_array()]
 }
 
@@ -330,7 +355,7 @@ unsafe fn shade_points_avx2(
 ) -> [[f32; LANES]; 3] {
     use crate::simd::avx2::Avx;
     let (g, m) = (pts.geometry::<Avx>(), pts.material::<Avx>());
-    let c = shade8::<Avx>(&g, &m, lights, model, &mut |_, _, _, _| Avx::splat(1.0));
+    let c = shade8::<Avx>(&g, &m, lights, model, &mut Unshadowed);
     [c.x.to_array(), c.y.to_array(), c.z.to_array()]
 }
 

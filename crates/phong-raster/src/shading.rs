@@ -9,12 +9,12 @@
 
 use crate::aa::SampleGrid;
 use crate::scene_data::{SceneData, NO_PRIMITIVE};
-use crate::shade8::shade8_masked;
+use crate::shade8::{shade8_masked, Geom8, Mat8, Unshadowed, Visibility};
 use crate::shadow::ShadowMaps;
 use crate::simd::portable::Portable;
 use crate::simd::{Lanes, Level, LANES, V3};
 use crate::spec_floor::SpecFloors;
-use crate::surface8::{surfaces8, Hits};
+use crate::surface8::{smooth_triangles8, surfaces8, Hits};
 use crate::tiles::TileRect;
 use crate::view::View;
 use glam::Vec3;
@@ -81,7 +81,6 @@ unsafe fn shade_tile_avx2(ctx: &ShadeContext, rect: TileRect, vis: &Visible, out
 
 #[inline(always)]
 fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, vis: &Visible, out: &mut [Vec3]) {
-    let scene = &ctx.data.scene;
     let w = rect.width() as usize;
     for j in 0..rect.height() as usize {
         let mut i = 0;
@@ -101,64 +100,123 @@ fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, vis: &Visible,
                 keys: &vis.keys[base..base + n],
                 bary: &vis.bary[base..base + n],
             };
-            let s = surfaces8::<V>(
-                ctx.data,
-                ctx.view,
-                ctx.gouraud,
-                &hits,
-                sx,
-                sy,
-                ctx.background,
-            );
-            if s.lit.iter().any(|&b| b) {
-                let (lights, model) = (&scene.lights, scene.settings.specular);
-                let floors = match s.material {
-                    Some(m) => ctx.floors.of(m),
-                    None => &[],
-                };
-                // Three instantiations: without shadows `V_j = 1` is a constant the compiler
-                // folds away, and the whole model (the common case) folds the mask away.
-                let c = match (ctx.shadows, ctx.terms.is_all()) {
-                    (None, true) => shade8_masked::<V>(
-                        &s.geom,
-                        &s.mat,
-                        lights,
-                        model,
-                        &TermMask::ALL,
-                        floors,
-                        &mut |_, _, _, _| V::splat(1.0),
-                    ),
-                    (None, false) => shade8_masked::<V>(
-                        &s.geom,
-                        &s.mat,
-                        lights,
-                        model,
-                        &ctx.terms,
-                        floors,
-                        &mut |_, _, _, _| V::splat(1.0),
-                    ),
-                    (Some(sh), _) => shade8_masked::<V>(
-                        &s.geom,
-                        &s.mat,
-                        lights,
-                        model,
-                        &ctx.terms,
-                        floors,
-                        &mut |j, nrm, l, m| sh.visibility_lanes::<V>(j, &s.geom, nrm, l, m),
-                    ),
-                };
-                let (r, g, b) = (c.x.to_array(), c.y.to_array(), c.z.to_array());
-                for lane in 0..n {
-                    row[lane] = if s.lit[lane] {
-                        Vec3::new(r[lane], g[lane], b[lane])
-                    } else {
-                        s.fixed[lane]
-                    };
-                }
-            } else {
-                row.copy_from_slice(&s.fixed[..n]);
-            }
             i += LANES;
+            // The common case (eight lit samples of one material) skips `surfaces8`'s
+            // bookkeeping; the lighting has one call site (inlined once, closures and all).
+            let (geom, mat, material, partial) =
+                match smooth_triangles8::<V>(ctx.data, ctx.view, &hits, sx, sy) {
+                    Some((geom, m)) => {
+                        let mat = Mat8::splat(&ctx.data.shading_materials[m as usize]);
+                        (geom, mat, Some(m), None)
+                    }
+                    None => {
+                        let slow = surfaces8::<V>(
+                            ctx.data,
+                            ctx.view,
+                            ctx.gouraud,
+                            &hits,
+                            sx,
+                            sy,
+                            ctx.background,
+                        );
+                        if !slow.lit.iter().any(|&b| b) {
+                            row.copy_from_slice(&slow.fixed[..n]);
+                            continue;
+                        }
+                        // Lanes not to light keep their fixed colour.
+                        let partial =
+                            (!slow.lit.iter().all(|&b| b)).then_some((slow.lit, slow.fixed));
+                        (slow.geom, slow.mat, slow.material, partial)
+                    }
+                };
+            let c = light8(ctx, &geom, &mat, material);
+            let Some((lit, fixed)) = partial else {
+                store8(c, row);
+                continue;
+            };
+            let (r, g, b) = (c.x.to_array(), c.y.to_array(), c.z.to_array());
+            for lane in 0..n {
+                row[lane] = if lit[lane] {
+                    Vec3::new(r[lane], g[lane], b[lane])
+                } else {
+                    fixed[lane]
+                };
+            }
+        }
+    }
+}
+
+/// The lit colour of eight points of material `material` (when they share one).
+#[inline(always)]
+fn light8<V: Lanes>(
+    ctx: &ShadeContext,
+    geom: &Geom8<V>,
+    mat: &Mat8<V>,
+    material: Option<u32>,
+) -> V3<V> {
+    let scene = &ctx.data.scene;
+    let (lights, model) = (&scene.lights, scene.settings.specular);
+    let floors = match material {
+        Some(m) => ctx.floors.of(m),
+        None => &[],
+    };
+    // Three instantiations: without shadows `V_j = 1` is a constant the compiler folds away,
+    // and the whole model (the common case) folds the mask away.
+    match (ctx.shadows, ctx.terms.is_all()) {
+        (None, true) => shade8_masked::<V>(
+            geom,
+            mat,
+            lights,
+            model,
+            &TermMask::ALL,
+            floors,
+            &mut Unshadowed,
+        ),
+        (None, false) => shade8_masked::<V>(
+            geom,
+            mat,
+            lights,
+            model,
+            &ctx.terms,
+            floors,
+            &mut Unshadowed,
+        ),
+        (Some(sh), _) => shade8_masked::<V>(
+            geom,
+            mat,
+            lights,
+            model,
+            &ctx.terms,
+            floors,
+            &mut ShadowLanes { maps: sh, geom },
+        ),
+    }
+}
+
+/// The shadow maps' `V_j` for eight points (always inlined, see [`Visibility`]).
+struct ShadowLanes<'a, V: Lanes> {
+    maps: &'a ShadowMaps,
+    geom: &'a Geom8<V>,
+}
+
+impl<V: Lanes> Visibility<V> for ShadowLanes<'_, V> {
+    #[inline(always)]
+    fn visible(&mut self, j: usize, n: &V3<V>, l: &V3<V>, lit: V::Mask) -> V {
+        self.maps.visibility_lanes::<V>(j, self.geom, n, l, lit)
+    }
+}
+
+/// Writes eight colours to `row` (a whole group: interleaved in registers; fewer lanes at a
+/// tile's right edge: one by one).
+#[inline(always)]
+fn store8<V: Lanes>(c: V3<V>, row: &mut [Vec3]) {
+    match <&mut [f32; 3 * LANES]>::try_from(bytemuck::cast_slice_mut::<Vec3, f32>(row)) {
+        Ok(out) => V::store_xyz(c.x, c.y, c.z, out),
+        Err(_) => {
+            let (r, g, b) = (c.x.to_array(), c.y.to_array(), c.z.to_array());
+            for (lane, px) in row.iter_mut().enumerate() {
+                *px = Vec3::new(r[lane], g[lane], b[lane]);
+            }
         }
     }
 }

@@ -199,4 +199,65 @@ impl Lanes for Avx {
             Avx(_mm256_mul_ps(self.0, _mm256_castsi256_ps(bits)))
         }
     }
+    #[inline(always)]
+    fn load_pairs(a: &[[f32; 2]; LANES]) -> (Self, Self) {
+        // SAFETY: see the module documentation; `a` is 16 contiguous floats, read unaligned.
+        unsafe {
+            let p = a.as_ptr().cast::<f32>();
+            // lo = x0 y0 x1 y1 | x2 y2 x3 y3, hi = x4 y4 x5 y5 | x6 y6 x7 y7.
+            let lo = _mm256_loadu_ps(p);
+            let hi = _mm256_loadu_ps(p.add(8));
+            // Per 128-bit half: x0 x1 x4 x5 | x2 x3 x6 x7 (and the same for y) ...
+            let xs = _mm256_shuffle_ps::<0b10_00_10_00>(lo, hi);
+            let ys = _mm256_shuffle_ps::<0b11_01_11_01>(lo, hi);
+            // ... then the middle 64-bit quarters swap places: x0 … x7.
+            let xs = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_castps_pd(xs));
+            let ys = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_castps_pd(ys));
+            (Avx(_mm256_castpd_ps(xs)), Avx(_mm256_castpd_ps(ys)))
+        }
+    }
+    #[inline(always)]
+    fn store_xyz(x: Self, y: Self, z: Self, out: &mut [f32; 3 * LANES]) {
+        // Output float `k` (of 24) is component `k % 3` of triple `k / 3`. Each output vector
+        // moves the triples' lanes into place with one permute per input, then blends the
+        // components: positions holding x, y and z take them from the permuted x, y and z.
+        // SAFETY: see the module documentation; `out` has room for 24 floats.
+        unsafe {
+            let (x, y, z) = (x.0, y.0, z.0);
+            // Floats 0–7: triples 0 0 0 1 1 1 2 2, components x y z x y z x y.
+            let i0 = _mm256_setr_epi32(0, 0, 0, 1, 1, 1, 2, 2);
+            let o0 = interleave_part::<0b1001_0010, 0b0010_0100>(x, y, z, i0);
+            // Floats 8–15: triples 2 3 3 3 4 4 4 5, components z x y z x y z x.
+            let i1 = _mm256_setr_epi32(2, 3, 3, 3, 4, 4, 4, 5);
+            let o1 = interleave_part::<0b0010_0100, 0b0100_1001>(x, y, z, i1);
+            // Floats 16–23: triples 5 5 6 6 6 7 7 7, components y z x y z x y z.
+            let i2 = _mm256_setr_epi32(5, 5, 6, 6, 6, 7, 7, 7);
+            let o2 = interleave_part::<0b0100_1001, 0b1001_0010>(x, y, z, i2);
+            let p = out.as_mut_ptr();
+            _mm256_storeu_ps(p, o0);
+            _mm256_storeu_ps(p.add(8), o1);
+            _mm256_storeu_ps(p.add(16), o2);
+        }
+    }
+}
+
+/// One output vector of [`Avx::store_xyz`]: lanes `idx` of `x`, `y` and `z`, taking `y` where
+/// `BY` has a bit set and `z` where `BZ` has (`x` elsewhere).
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[inline(always)]
+unsafe fn interleave_part<const BY: i32, const BZ: i32>(
+    x: __m256,
+    y: __m256,
+    z: __m256,
+    idx: __m256i,
+) -> __m256 {
+    // SAFETY: the caller guarantees AVX2.
+    unsafe {
+        let px = _mm256_permutevar8x32_ps(x, idx);
+        let py = _mm256_permutevar8x32_ps(y, idx);
+        let pz = _mm256_permutevar8x32_ps(z, idx);
+        _mm256_blend_ps::<BZ>(_mm256_blend_ps::<BY>(px, py), pz)
+    }
 }

@@ -102,6 +102,11 @@ pub trait Lanes:
     fn split_exponent(self) -> (Self, Self);
     /// `self · 2^n` for integer-valued `n` in `[−126, 127]`.
     fn scale_pow2(self, n: Self) -> Self;
+    /// The first and the second members of eight pairs, as two vectors (`a[l][0]`, `a[l][1]`).
+    fn load_pairs(a: &[[f32; 2]; LANES]) -> (Self, Self);
+    /// Writes lane `l` of `x`, `y`, `z` to `out[3l]`, `out[3l + 1]`, `out[3l + 2]`: eight
+    /// interleaved triples (colours in the layout of `[Vec3; 8]`).
+    fn store_xyz(x: Self, y: Self, z: Self, out: &mut [f32; 3 * LANES]);
 }
 
 /// A 3-vector of lanes (structure of arrays).
@@ -222,5 +227,70 @@ impl<V: Lanes> Neg for V3<V> {
             y: -self.y,
             z: -self.z,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::portable::Portable;
+    use super::*;
+
+    /// Sixteen distinct floats as eight pairs.
+    fn pairs() -> [[f32; 2]; LANES] {
+        std::array::from_fn(|l| [l as f32 + 0.25, -(l as f32) - 0.5])
+    }
+
+    /// `load_pairs` splits the pairs and `store_xyz` interleaves triples, on the portable lanes.
+    #[test]
+    fn portable_pairs_and_triples() {
+        let (a, b) = Portable::load_pairs(&pairs());
+        for l in 0..LANES {
+            assert_eq!([a.0[l], b.0[l]], pairs()[l]);
+        }
+        let mut out = [0.0; 3 * LANES];
+        let x = Portable::from_fn(|l| l as f32);
+        let y = Portable::from_fn(|l| 10.0 + l as f32);
+        let z = Portable::from_fn(|l| 20.0 + l as f32);
+        Portable::store_xyz(x, y, z, &mut out);
+        for l in 0..LANES {
+            assert_eq!(
+                out[3 * l..3 * l + 3],
+                [l as f32, 10.0 + l as f32, 20.0 + l as f32]
+            );
+        }
+    }
+
+    /// The AVX2 shuffles give the portable results, where the CPU has AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_pairs_and_triples_match_portable() {
+        if Level::detect() != Level::Avx2 {
+            return;
+        }
+        /// # Safety
+        /// The CPU must support AVX2 and FMA.
+        #[target_feature(enable = "avx2,fma")]
+        unsafe fn run() -> ([f32; LANES], [f32; LANES], [f32; 3 * LANES]) {
+            use super::avx2::Avx;
+            let (a, b) = Avx::load_pairs(&pairs());
+            let mut out = [0.0; 3 * LANES];
+            let x = Avx::from_fn(|l| l as f32);
+            let y = Avx::from_fn(|l| 10.0 + l as f32);
+            let z = Avx::from_fn(|l| 20.0 + l as f32);
+            Avx::store_xyz(x, y, z, &mut out);
+            (a.to_array(), b.to_array(), out)
+        }
+        // SAFETY: AVX2 and FMA were just detected.
+        let (a, b, out) = unsafe { run() };
+        let (pa, pb) = Portable::load_pairs(&pairs());
+        assert_eq!((a, b), (pa.0, pb.0));
+        let mut want = [0.0; 3 * LANES];
+        Portable::store_xyz(
+            Portable::from_fn(|l| l as f32),
+            Portable::from_fn(|l| 10.0 + l as f32),
+            Portable::from_fn(|l| 20.0 + l as f32),
+            &mut want,
+        );
+        assert_eq!(out, want);
     }
 }

@@ -175,4 +175,19 @@ impl Lanes for Portable {
             self.0[i] * scale
         }))
     }
+    #[inline(always)]
+    fn load_pairs(a: &[[f32; 2]; LANES]) -> (Self, Self) {
+        (
+            Portable(std::array::from_fn(|i| a[i][0])),
+            Portable(std::array::from_fn(|i| a[i][1])),
+        )
+    }
+    #[inline(always)]
+    fn store_xyz(x: Self, y: Self, z: Self, out: &mut [f32; 3 * LANES]) {
+        for i in 0..LANES {
+            out[3 * i] = x.0[i];
+            out[3 * i + 1] = y.0[i];
+            out[3 * i + 2] = z.0[i];
+        }
+    }
 }

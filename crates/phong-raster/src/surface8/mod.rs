@@ -15,7 +15,7 @@
 mod finish;
 mod gather;
 
-use crate::scene_data::SceneData;
+use crate::scene_data::{SceneData, TriShade, INFO_MATERIAL_MASK, INFO_TWO_SIDED};
 use crate::shade8::{Geom8, Mat8, Points8};
 use crate::simd::{LaneMask, Lanes, LANES, V3};
 use crate::view::View;
@@ -52,6 +52,94 @@ pub struct Hits<'a> {
     pub bary: &'a [[f32; 2]],
 }
 
+/// Unit primary rays of samples `(i0 + k, j)` as `CameraRays::direction` computes them, with
+/// its divisions by the image size and the grid replaced by products with reciprocals (a
+/// last-bit difference).
+#[inline(always)]
+fn primary_dirs<V: Lanes>(view: &View, i0: u32, j: u32) -> V3<V> {
+    let r = &view.rays;
+    // `View::image_point` of the eight samples, `(i + ½) / a`, in one division: `i0 + ½ + l`
+    // is exact in `f32` (columns are far below 2²²), so every lane is the scalar value.
+    let x = (V::splat(i0 as f32 + 0.5) + V::load(&LANE_STEPS)) / V::splat(view.grid.a as f32);
+    let (_, y) = view.image_point(i0, j);
+    let sx = (x * V::splat(2.0 / r.width) - V::splat(1.0))
+        * V::splat(r.tan_half_fov)
+        * V::splat(r.aspect);
+    let sy = V::splat((1.0 - 2.0 * y / r.height) * r.tan_half_fov);
+    let dir = V3::splat(r.forward)
+        .add(V3::splat(r.right).scale(sx))
+        .add(V3::splat(r.up).scale(sy));
+    dir.scale(V::splat(1.0) / dir.dot(dir).sqrt())
+}
+
+/// The common case of [`surfaces8`], without its bookkeeping: eight samples that all show
+/// smooth (Phong-mode), untextured triangles of one material, with usable normals. Gives their
+/// geometry and the material — the same values `surfaces8` computes for them, by the same
+/// operations — or `None` for any other group (which `surfaces8` then handles).
+#[inline(always)]
+pub fn smooth_triangles8<V: Lanes>(
+    data: &SceneData,
+    view: &View,
+    hits: &Hits,
+    i0: u32,
+    j: u32,
+) -> Option<(Geom8<V>, u32)> {
+    let ids: &[u32; LANES] = hits.ids.try_into().ok()?;
+    let keys: &[f32; LANES] = hits.keys.try_into().ok()?;
+    let bary: &[[f32; 2]; LANES] = hits.bary.try_into().ok()?;
+    let recs = data.tri_shade.get(..data.triangle_count() as usize)?;
+    // Ids are triangle index + 1; 0 (nothing) and the spheres and planes after the triangles
+    // wrap or fall out of range.
+    let mut recs8 = [recs.get(ids[0].wrapping_sub(1) as usize)?; LANES];
+    for l in 1..LANES {
+        recs8[l] = recs.get(ids[l].wrapping_sub(1) as usize)?;
+    }
+    let m0 = recs8[0].info & INFO_MATERIAL_MASK;
+    // Phong mode (0), untextured, material m0; the two-sided bit may differ.
+    if recs8.iter().any(|t| t.info & !INFO_TWO_SIDED != m0) {
+        return None;
+    }
+    let two_sided =
+        V::Mask::from_bools(std::array::from_fn(|l| recs8[l].info & INFO_TWO_SIDED != 0));
+    let r = &view.rays;
+    let d = primary_dirs::<V>(view, i0, j);
+    let eye = V3::<V>::splat(r.eye);
+    let (bu, bv) = V::load_pairs(bary);
+    let inv_key = V::splat(1.0) / V::load(keys);
+    let (u, v) = (bu * inv_key, bv * inv_key);
+    let w = V::splat(1.0) - u - v;
+    let t = inv_key / d.dot(V3::splat(r.forward));
+    let normal = corner::<V>(&recs8, 0)
+        .scale(w)
+        .add(corner::<V>(&recs8, 1).scale(u))
+        .add(corner::<V>(&recs8, 2).scale(v));
+    let position = eye.add(d.scale(t));
+    let len2 = normal.dot(normal);
+    let zero = V::splat(0.0);
+    // Degenerate or non-finite normals, and clipped pieces (NaN weights), go the long way.
+    if (!len2.gt(zero) | !(len2 * zero).eq(zero) | !u.eq(u)).any() {
+        return None;
+    }
+    let unit = normal.scale(V::splat(1.0) / len2.sqrt());
+    let geom = Geom8 {
+        p: position,
+        n: unit,
+        v: d.neg(),
+        two_sided,
+    };
+    Some((geom, m0))
+}
+
+/// Vertex normal `k` of eight triangles, as lanes.
+#[inline(always)]
+fn corner<V: Lanes>(recs: &[&TriShade; LANES], k: usize) -> V3<V> {
+    V3 {
+        x: V::from_fn(|l| recs[l].normals[k].x),
+        y: V::from_fn(|l| recs[l].normals[k].y),
+        z: V::from_fn(|l| recs[l].normals[k].z),
+    }
+}
+
 /// The points of samples `(i0 + k, j)` for the `n ≤ 8` samples `hits`; lanes that show
 /// nothing get `background`.
 #[inline(always)]
@@ -77,37 +165,33 @@ pub fn surfaces8<V: Lanes>(
     } = gather(data, ids);
     let two_sided = g.two_sided;
     let is = |k: Kind| V::Mask::from_bools(std::array::from_fn(|l| g.kind[l] == k));
-    // Unit primary rays as `CameraRays::direction` computes them, with its divisions by the
-    // image size and the grid replaced by products with reciprocals (a last-bit difference).
     let r = &view.rays;
-    // `View::image_point` of the eight samples, `(i + ½) / a`, in one division: `i0 + ½ + l`
-    // is exact in `f32` (columns are far below 2²²), so every lane is the scalar value.
-    let x = (V::splat(i0 as f32 + 0.5) + V::load(&LANE_STEPS)) / V::splat(view.grid.a as f32);
-    let (_, y) = view.image_point(i0, j);
-    let sx = (x * V::splat(2.0 / r.width) - V::splat(1.0))
-        * V::splat(r.tan_half_fov)
-        * V::splat(r.aspect);
-    let sy = V::splat((1.0 - 2.0 * y / r.height) * r.tan_half_fov);
-    let dir = V3::splat(r.forward)
-        .add(V3::splat(r.right).scale(sx))
-        .add(V3::splat(r.up).scale(sy));
-    let d = dir.scale(V::splat(1.0) / dir.dot(dir).sqrt());
+    let d = primary_dirs::<V>(view, i0, j);
     let eye = V3::<V>::splat(r.eye);
     let zero = V::splat(0.0);
     let one = V::splat(1.0);
     // Triangles: the visibility pass left the perspective-correct weights and the depth key
     // `1/z` of the sample, so the hit is `eye + d·t` with `t = z / (d·f)`, no re-intersection.
-    let mut bu = [0.0f32; LANES];
-    let mut bv = [0.0f32; LANES];
-    let mut keys = [1.0f32; LANES];
-    for l in 0..n {
-        [bu[l], bv[l]] = hits.bary[l];
-        keys[l] = hits.keys[l];
-    }
+    let (key, bu, bv) = match (hits.keys.try_into(), hits.bary.try_into()) {
+        // A whole group (the common case): straight vector loads.
+        (Ok(keys), Ok(bary)) => {
+            let (bu, bv) = V::load_pairs(bary);
+            (V::load(keys), bu, bv)
+        }
+        _ => {
+            let mut bu = [0.0f32; LANES];
+            let mut bv = [0.0f32; LANES];
+            let mut keys = [1.0f32; LANES];
+            for l in 0..n {
+                [bu[l], bv[l]] = hits.bary[l];
+                keys[l] = hits.keys[l];
+            }
+            (V::load(&keys), V::load(&bu), V::load(&bv))
+        }
+    };
     // The pairs are the weights times the key (the visibility pass saves a division).
-    let key = V::load(&keys);
     let inv_key = one / key;
-    let (u, v) = (V::load(&bu) * inv_key, V::load(&bv) * inv_key);
+    let (u, v) = (bu * inv_key, bv * inv_key);
     let w = one - u - v;
     let d_dot_f = d.dot(V3::splat(r.forward));
     let mut t = inv_key / d_dot_f;
