@@ -167,7 +167,9 @@ fn distance_terms<V: Lanes>(att: &Attenuation, d2: V) -> (V, V) {
 ///
 /// The sums run over lights in order, as the scalar code's do, but collect the light colours
 /// first and multiply by the material once (`kd ⊙ Σ w_j·Ld_j` for `Σ kd ⊙ w_j·Ld_j`), and
-/// `r·v` is `2(n·l)(n·v) − l·v`: equal in exact arithmetic, different in the last bits.
+/// `r·v` is `2(n·l)(n·v) − l·v`, and for point and spot lights `n·l` and `l·v` are
+/// `(n·(x_L − p))/d` and `((x_L − p)·v)/d`: equal in exact arithmetic, different in the last
+/// bits.
 #[inline(always)]
 pub fn shade8<V: Lanes>(
     g: &Geom8<V>,
@@ -216,20 +218,28 @@ pub fn shade8_masked<V: Lanes>(
         if !mask.keeps_light(j) {
             continue;
         }
-        let (l, factor) = match light {
+        // `n·l` and `l·v`, for point and spot lights from the unnormalized `p → light` vector
+        // times `1/d`: the dot products then run beside the square root and division instead
+        // of after them, off the loop's longest dependency chain.
+        let (l, factor, n_dot_l, l_dot_v) = match light {
             Light::Ambient(a) => {
                 ambient = ambient.add(V3::splat(a.color));
                 continue;
             }
-            Light::Directional(d) => (V3::splat(-d.direction), V::splat(1.0)),
+            Light::Directional(d) => {
+                let l = V3::splat(-d.direction);
+                (l, V::splat(1.0), n.dot(l), l.dot(v))
+            }
             Light::Point(pt) => {
                 let to = V3::splat(pt.position).sub(p);
                 let (inv_d, f) = distance_terms(&pt.attenuation, to.dot(to));
-                (to.scale(inv_d), f)
+                let (ndt, tdv) = (n.dot(to), to.dot(v));
+                (to.scale(inv_d), f, ndt * inv_d, tdv * inv_d)
             }
             Light::Spot(s) => {
                 let to = V3::splat(s.position).sub(p);
                 let (inv_d, f) = distance_terms(&s.attenuation, to.dot(to));
+                let (ndt, tdv) = (n.dot(to), to.dot(v));
                 let l = to.scale(inv_d);
                 let cos_gamma = -l.dot(V3::splat(s.direction));
                 let inside = !cos_gamma.lt(V::splat(s.cone.cos_cutoff));
@@ -244,7 +254,12 @@ pub fn shade8_masked<V: Lanes>(
                 if let Some(cos_inner) = s.cone.cos_inner {
                     spot = spot * smoothstep8(s.cone.cos_cutoff, cos_inner, cos_gamma);
                 }
-                (l, V::select(inside, spot * f, zero))
+                (
+                    l,
+                    V::select(inside, spot * f, zero),
+                    ndt * inv_d,
+                    tdv * inv_d,
+                )
             }
         };
         // `factor > 0` is false for NaN too (a light exactly at p), as in the scalar code.
@@ -257,7 +272,6 @@ pub fn shade8_masked<V: Lanes>(
             let f = V::select(reached, factor, zero);
             ambient = ambient.add(V3::splat(la).scale(f));
         }
-        let n_dot_l = n.dot(l);
         let lit = reached & front & n_dot_l.gt(zero);
         if !lit.any() {
             continue;
@@ -274,7 +288,7 @@ pub fn shade8_masked<V: Lanes>(
             let cos = match model {
                 SpecularModel::Phong => {
                     let two_ndl = n_dot_l + n_dot_l;
-                    two_ndl.mul_add(n_dot_v, -l.dot(v))
+                    two_ndl.mul_add(n_dot_v, -l_dot_v)
                 }
                 SpecularModel::Blinn => {
                     let h = l.add(v);

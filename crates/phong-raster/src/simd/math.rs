@@ -1,5 +1,6 @@
 //! `log2`, `exp2` and `pow` on eight lanes, accurate to a few ulp (no table, no approximation
-//! beyond `f32` rounding): the formula may not be approximated, so `max(0, r·v)^α` needs a real
+//! beyond `f32` rounding; the polynomials are evaluated by Estrin's scheme for a short
+//! dependency chain): the formula may not be approximated, so `max(0, r·v)^α` needs a real
 //! power.
 //!
 //! The polynomials are Cephes' (`logf.c`, `exp2f.c`, S. L. Moshier), minimax fits on the
@@ -45,6 +46,38 @@ const EXP2_P: [f32; 6] = [
     6.931_472e-1,
 ];
 
+/// `c` (highest degree first) at `x`, `x2 = x²`, by Estrin's scheme: pairs `c·x + c'` in
+/// parallel, then pairs of pairs with `x²`, `x⁴`, `x⁸`: four dependent steps where Horner's rule
+/// takes eight, for the same polynomial (it rounds differently, within the tests' bounds). The
+/// power sits on the longest dependency chain of the light loop, whose latency, not its
+/// operation count, bounds a group's time.
+#[inline(always)]
+fn estrin9<V: Lanes>(x: V, x2: V, c: &[f32; 9]) -> V {
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    // Degrees: c[8] + c[7]x, c[6] + c[5]x, c[4] + c[3]x, c[2] + c[1]x, and c[0]x⁸.
+    let p10 = V::splat(c[7]).mul_add(x, V::splat(c[8]));
+    let p32 = V::splat(c[5]).mul_add(x, V::splat(c[6]));
+    let p54 = V::splat(c[3]).mul_add(x, V::splat(c[4]));
+    let p76 = V::splat(c[1]).mul_add(x, V::splat(c[2]));
+    let q0 = p32.mul_add(x2, p10);
+    let q1 = p76.mul_add(x2, p54);
+    let r = q1.mul_add(x4, q0);
+    V::splat(c[0]).mul_add(x8, r)
+}
+
+/// [`estrin9`] for six coefficients: three dependent steps where Horner's rule takes five.
+#[inline(always)]
+fn estrin6<V: Lanes>(x: V, c: &[f32; 6]) -> V {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let p10 = V::splat(c[4]).mul_add(x, V::splat(c[5]));
+    let p32 = V::splat(c[2]).mul_add(x, V::splat(c[3]));
+    let p54 = V::splat(c[0]).mul_add(x, V::splat(c[1]));
+    let q0 = p32.mul_add(x2, p10);
+    p54.mul_add(x4, q0)
+}
+
 /// `log2(x)` for positive finite `x` (subnormals included); 0 gives a large negative number
 /// that [`pow0`] never uses.
 #[inline(always)]
@@ -59,10 +92,7 @@ pub fn log2<V: Lanes>(x: V) -> V {
     e = V::select(big, e + V::splat(1.0), e);
     let f = m - V::splat(1.0);
     let z = f * f;
-    let mut p = V::splat(LOG_P[0]);
-    for &c in &LOG_P[1..] {
-        p = p.mul_add(f, V::splat(c));
-    }
+    let p = estrin9(f, z, &LOG_P);
     // ln(1 + f) = f − f²/2 + f³·P(f).
     let tail = p * f * z - V::splat(0.5) * z;
     let ln_m = f + tail;
@@ -76,10 +106,7 @@ pub fn exp2<V: Lanes>(t: V) -> V {
     let t = t.min(V::splat(EXP2_MAX)).max(V::splat(EXP2_MIN));
     let n = t.round();
     let g = t - n;
-    let mut p = V::splat(EXP2_P[0]);
-    for &c in &EXP2_P[1..] {
-        p = p.mul_add(g, V::splat(c));
-    }
+    let p = estrin6(g, &EXP2_P);
     let two_g = p.mul_add(g, V::splat(1.0));
     V::select(underflow, V::splat(0.0), two_g.scale_pow2(n))
 }
