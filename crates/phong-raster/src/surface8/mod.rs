@@ -87,9 +87,9 @@ pub fn smooth_triangles8<V: Lanes>(
     let ids: &[u32; LANES] = hits.ids.try_into().ok()?;
     let keys: &[f32; LANES] = hits.keys.try_into().ok()?;
     let bary: &[[f32; 2]; LANES] = hits.bary.try_into().ok()?;
-    let recs = data.tri_shade.get(..data.triangle_count() as usize)?;
-    // Ids are triangle index + 1; 0 (nothing) and the spheres and planes after the triangles
-    // wrap or fall out of range.
+    // One record per triangle. Ids are triangle index + 1; 0 (nothing) and the spheres and
+    // planes after the triangles wrap or fall out of range.
+    let recs = &data.tri_shade;
     let mut recs8 = [recs.get(ids[0].wrapping_sub(1) as usize)?; LANES];
     for l in 1..LANES {
         recs8[l] = recs.get(ids[l].wrapping_sub(1) as usize)?;
@@ -105,19 +105,17 @@ pub fn smooth_triangles8<V: Lanes>(
     let d = primary_dirs::<V>(view, i0, j);
     let eye = V3::<V>::splat(r.eye);
     let (bu, bv) = V::load_pairs(bary);
-    let inv_key = V::splat(1.0) / V::load(keys);
-    let (u, v) = (bu * inv_key, bv * inv_key);
-    let w = V::splat(1.0) - u - v;
-    let t = inv_key / d.dot(V3::splat(r.forward));
-    let normal = corner::<V>(&recs8, 0)
-        .scale(w)
-        .add(corner::<V>(&recs8, 1).scale(u))
-        .add(corner::<V>(&recs8, 2).scale(v));
+    let [u, v, w, t] = triangle_hit(V::load(keys), bu, bv, &d, r.forward);
+    let normal = interpolate(
+        corner::<V>(&recs8, 0),
+        corner::<V>(&recs8, 1),
+        corner::<V>(&recs8, 2),
+        [u, v, w],
+    );
     let position = eye.add(d.scale(t));
     let len2 = normal.dot(normal);
-    let zero = V::splat(0.0);
     // Degenerate or non-finite normals, and clipped pieces (NaN weights), go the long way.
-    if (!len2.gt(zero) | !(len2 * zero).eq(zero) | !u.eq(u)).any() {
+    if (unusable(len2) | !u.eq(u)).any() {
         return None;
     }
     let unit = normal.scale(V::splat(1.0) / len2.sqrt());
@@ -128,6 +126,33 @@ pub fn smooth_triangles8<V: Lanes>(
         two_sided,
     };
     Some((geom, m0))
+}
+
+/// A triangle hit from what the visibility pass left: `[u, v, w, t]`, the perspective-correct
+/// weights of vertices 1, 2 and 0 and the distance along the unit rays `d`. The pairs `bu`, `bv`
+/// are the weights times the depth key `1/z` (the visibility pass saves a division), and the
+/// hit is `eye + d·t` with `t = z / (d·f)`, no re-intersection.
+#[inline(always)]
+fn triangle_hit<V: Lanes>(key: V, bu: V, bv: V, d: &V3<V>, forward: Vec3) -> [V; 4] {
+    let inv_key = V::splat(1.0) / key;
+    let (u, v) = (bu * inv_key, bv * inv_key);
+    let w = V::splat(1.0) - u - v;
+    let t = inv_key / d.dot(V3::splat(forward));
+    [u, v, w, t]
+}
+
+/// The normal interpolated from the vertex normals `n0`, `n1`, `n2` with weights `[u, v, w]`
+/// (of vertices 1, 2, 0), not normalized.
+#[inline(always)]
+fn interpolate<V: Lanes>(n0: V3<V>, n1: V3<V>, n2: V3<V>, [u, v, w]: [V; 3]) -> V3<V> {
+    n0.scale(w).add(n1.scale(u)).add(n2.scale(v))
+}
+
+/// Lanes whose normal, of squared length `len2`, cannot be normalized: zero or not finite.
+#[inline(always)]
+fn unusable<V: Lanes>(len2: V) -> V::Mask {
+    let zero = V::splat(0.0);
+    !len2.gt(zero) | !(len2 * zero).eq(zero)
 }
 
 /// Vertex normal `k` of eight triangles, as lanes.
@@ -169,9 +194,7 @@ pub fn surfaces8<V: Lanes>(
     let d = primary_dirs::<V>(view, i0, j);
     let eye = V3::<V>::splat(r.eye);
     let zero = V::splat(0.0);
-    let one = V::splat(1.0);
-    // Triangles: the visibility pass left the perspective-correct weights and the depth key
-    // `1/z` of the sample, so the hit is `eye + d·t` with `t = z / (d·f)`, no re-intersection.
+    // Triangles: the visibility pass left the perspective-correct weights and the depth key.
     let (key, bu, bv) = match (hits.keys.try_into(), hits.bary.try_into()) {
         // A whole group (the common case): straight vector loads.
         (Ok(keys), Ok(bary)) => {
@@ -189,17 +212,9 @@ pub fn surfaces8<V: Lanes>(
             (V::load(&keys), V::load(&bu), V::load(&bv))
         }
     };
-    // The pairs are the weights times the key (the visibility pass saves a division).
-    let inv_key = one / key;
-    let (u, v) = (bu * inv_key, bv * inv_key);
-    let w = one - u - v;
-    let d_dot_f = d.dot(V3::splat(r.forward));
-    let mut t = inv_key / d_dot_f;
+    let [u, v, w, mut t] = triangle_hit(key, bu, bv, &d, r.forward);
     let n0 = lanes_of::<V>(&g.n0);
-    let mut normal = n0
-        .scale(w)
-        .add(lanes_of::<V>(&g.n1).scale(u))
-        .add(lanes_of::<V>(&g.n2).scale(v));
+    let mut normal = interpolate(n0, lanes_of::<V>(&g.n1), lanes_of::<V>(&g.n2), [u, v, w]);
     if any_flat {
         // A flat triangle's record holds its face normal in `n0`.
         normal = V3::select(is(Kind::Flat), n0, normal);
@@ -236,7 +251,7 @@ pub fn surfaces8<V: Lanes>(
     // A zero or non-finite normal (degenerate triangle, hit at a centre) or a clipped
     // triangle piece (no weights: NaN) takes the slow path, which intersects the ray.
     let tri = is(Kind::Smooth) | is(Kind::Flat) | is(Kind::Gouraud);
-    let bad = !len2.gt(zero) | !(len2 * zero).eq(zero) | (!u.eq(u) & tri);
+    let bad = unusable(len2) | (!u.eq(u) & tri);
     let bad = bad.to_bools();
     let mut lit: [bool; LANES] = std::array::from_fn(|l| g.kind[l] != Kind::Empty);
     let mat = match (uniform, mixed) {
