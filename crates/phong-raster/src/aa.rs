@@ -36,19 +36,15 @@ impl SampleGrid {
 mod tests {
     use super::*;
 
-    /// 1 → 1×1, 4 → 2×2, 8 → 2×4, 12 → 3×4, 7 (prime) → 1×7, 16 → 4×4.
+    /// The grid is the shared plan's layout (`phong_model::raster_plan::sample_grid`, whose own
+    /// test holds the expected grids), and `count` is its number of samples.
     #[test]
     fn grids() {
-        let cases = [
-            (1, 1, 1),
-            (4, 2, 2),
-            (8, 2, 4),
-            (12, 3, 4),
-            (7, 1, 7),
-            (16, 4, 4),
-        ];
-        for (n, a, b) in cases {
-            assert_eq!(SampleGrid::new(n), SampleGrid { a, b }, "n = {n}");
+        for n in 0..=64 {
+            let (a, b) = phong_model::raster_plan::sample_grid(n);
+            let g = SampleGrid::new(n);
+            assert_eq!(g, SampleGrid { a, b }, "n = {n}");
+            assert_eq!(g.count(), n.max(1), "n = {n}");
         }
     }
 }
