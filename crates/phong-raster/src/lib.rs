@@ -1,6 +1,6 @@
 //! phong's real-time CPU rasterizer: the same Phong model as the ray tracer, drawn the way a
 //! GPU would — transform, clip, bin into 64×64 tiles, then per tile a visibility pass and a
-//! deferred shading pass that lights each visible sample once, eight at a time with SIMD.
+//! deferred shading pass that lights each visible sample once, sixteen at a time with SIMD.
 //!
 //! - Meshes are rasterized with the top-left fill rule and perspective-correct interpolation;
 //!   `Mesh::shading` picks flat, Gouraud or Phong (default) shading.

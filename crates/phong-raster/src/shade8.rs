@@ -1,4 +1,4 @@
-//! The SIMD twin of [`phong_model::shade()`]: the same formula on eight points at once, every
+//! The SIMD twin of [`phong_model::shade()`]: the same formula on sixteen points at once, every
 //! light type, the lights summed in the same order.
 //!
 //! ```text
@@ -7,11 +7,11 @@
 //! ```
 //!
 //! Where the scalar code skips a light for a point (`att·spot ≤ 0`, a back face, `n·l ≤ 0`),
-//! this code adds a masked 0 instead, and skips the light only when no lane needs it. Nothing is
-//! approximated: `pow` is [`crate::simd::math::pow0`], vectors are normalized with a real square
-//! root and division. The differences from the scalar function are `f32` rounding (fused
-//! multiply-adds, one division for both `1/d` and the attenuation, sums regrouped), bounded by
-//! `tests/simd_shade.rs`.
+//! this code adds a masked 0 instead, and skips the light only when no lane needs it. `pow` is
+//! [`crate::simd::math::pow0`]; `1/d`, the attenuation's reciprocal and Blinn's `1/|l + v|` come
+//! from [`Lanes::rsqrt`] and [`Lanes::recip`] (about 2⁻²² relative on AVX2, exact on the
+//! portable lanes). The differences from the scalar function are those and `f32` rounding
+//! (fused multiply-adds, sums regrouped), bounded by `tests/simd_shade.rs`.
 
 use crate::simd::math::pow0;
 use crate::simd::portable::Portable;
@@ -19,11 +19,11 @@ use crate::simd::{LaneMask, Lanes, Level, LANES, V3};
 use phong_model::{Attenuation, Light, SpecularModel, TermMask};
 use std::ops::{Add, Mul, Neg, Sub};
 
-/// Eight shading points in structure-of-arrays form (arrays, for callers and tests that
+/// Sixteen shading points in structure-of-arrays form (arrays, for callers and tests that
 /// fill lanes one by one; [`Points8::geometry`] and [`Points8::material`] load them).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Points8 {
-    /// `p`, world space, `[x, y, z]` of the eight points.
+    /// `p`, world space, `[x, y, z]` of the sixteen points.
     pub position: [[f32; LANES]; 3],
     /// `n` as the surface defines it (unit; flipped towards the viewer here where two-sided).
     pub normal: [[f32; LANES]; 3],
@@ -43,7 +43,7 @@ pub struct Points8 {
     pub shininess: [f32; LANES],
 }
 
-/// The geometry of eight points: position, surface normal, view vector, sidedness.
+/// The geometry of sixteen points: position, surface normal, view vector, sidedness.
 #[derive(Clone, Copy)]
 pub struct Geom8<V: Lanes> {
     /// `p`.
@@ -56,7 +56,7 @@ pub struct Geom8<V: Lanes> {
     pub two_sided: V::Mask,
 }
 
-/// The material coefficients of eight points.
+/// The material coefficients of sixteen points.
 #[derive(Clone, Copy)]
 pub struct Mat8<V: Lanes> {
     /// `ka`.
@@ -137,16 +137,15 @@ impl<V: Lanes> Visibility<V> for Unshadowed {
     }
 }
 
-/// `d` and `(a + b·d + c·d²)⁻¹·window` and `1/d` for the distances `d = √d2`, with one
-/// division: `r = 1/(d·q)` gives both `1/d = r·q` and `1/q = r·d`.
+/// `1/d` and `(a + b·d + c·d²)⁻¹·window` for the distances `d = √d2`, from a reciprocal
+/// square root and a reciprocal ([`Lanes::rsqrt`], [`Lanes::recip`]): no division.
 #[inline(always)]
 fn distance_terms<V: Lanes>(att: &Attenuation, d2: V) -> (V, V) {
     let [a, b, c] = att.coefficients;
-    let d = d2.sqrt();
+    let inv_d = d2.rsqrt();
+    let d = d2 * inv_d;
     let q = (V::splat(c).mul_add(d, V::splat(b))).mul_add(d, V::splat(a));
-    let r = V::splat(1.0) / (d * q);
-    let inv_d = r * q;
-    let mut f = r * d;
+    let mut f = q.recip();
     if let Some(range) = att.range {
         let ratio = d * V::splat(1.0 / range);
         let ratio2 = ratio * ratio;
@@ -158,7 +157,7 @@ fn distance_terms<V: Lanes>(att: &Attenuation, d2: V) -> (V, V) {
     (inv_d, f)
 }
 
-/// Evaluates the formula at eight points.
+/// Evaluates the formula at sixteen points.
 ///
 /// `visible(j, n, l, lit)` is `V_j` for light `j` per lane, in `[0, 1]` (shadow maps filter it,
 /// so it may be fractional): asked only when `lit` (front face, `n·l > 0`, `att·spot > 0`) has a
@@ -186,7 +185,7 @@ pub fn shade8<V: Lanes>(
 /// terms are summed. With [`TermMask::ALL`] (a constant the compiler folds) it is `shade8`.
 ///
 /// `floors` is empty or holds, per light, the cosine of [`crate::spec_floor`] below which the
-/// eight points' material cannot have a specular term above [`crate::spec_floor::NEGLIGIBLE`]:
+/// sixteen points' material cannot have a specular term above [`crate::spec_floor::NEGLIGIBLE`]:
 /// where every lane's `r·v` (or `n·h`) is at or below it, the power is skipped and the term is
 /// 0 — a difference below `2⁻³²` per light.
 #[inline(always)]
@@ -292,11 +291,11 @@ pub fn shade8_masked<V: Lanes>(
                 }
                 SpecularModel::Blinn => {
                     let h = l.add(v);
-                    (n_dot_l + n_dot_v) / h.dot(h).sqrt()
+                    (n_dot_l + n_dot_v) * h.dot(h).rsqrt()
                 }
             };
             let spec_lanes = lit & has_spec & cos.gt(zero);
-            // Most groups of eight see a given light's highlight in no lane, or one too faint
+            // Most groups of sixteen see a given light's highlight in no lane, or one too faint
             // to count (under the floor): skip the power. (`α = 0` makes S = 1 even where
             // r·v ≤ 0: 0⁰ = 1; its floor is 0.)
             let zero_alpha = lit & has_spec & m.alpha.eq(zero);
@@ -334,7 +333,7 @@ pub fn shade8_masked<V: Lanes>(
 }
 
 /// [`shade8`] on the best lanes this CPU has (AVX2+FMA, else portable), as arrays of the
-/// red, green and blue of the eight points.
+/// red, green and blue of the sixteen points.
 pub fn shade_points(pts: &Points8, lights: &[Light], model: SpecularModel) -> [[f32; LANES]; 3] {
     shade_points_at(Level::detect(), pts, lights, model)
 }

@@ -1,5 +1,5 @@
 //! The shading pass of a tile: every sample's surface is rebuilt from what the visibility
-//! pass left there ([`crate::surface8`]: primitive id, depth key, barycentric weights), eight
+//! pass left there ([`crate::surface8`]: primitive id, depth key, barycentric weights), sixteen
 //! samples of a row at a time are lit by [`crate::shade8`] (so each visible sample is shaded
 //! exactly once, however much overdraw the visibility pass had), and the tile's pixels are
 //! resolved from their samples.
@@ -101,7 +101,7 @@ fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, vis: &Visible,
                 bary: &vis.bary[base..base + n],
             };
             i += LANES;
-            // The common case (eight lit samples of one material) skips `surfaces8`'s
+            // The common case (sixteen lit samples of one material) skips `surfaces8`'s
             // bookkeeping; the lighting has one call site (inlined once, closures and all).
             let (geom, mat, material, partial) =
                 match smooth_triangles8::<V>(ctx.data, ctx.view, &hits, sx, sy) {
@@ -146,7 +146,7 @@ fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, vis: &Visible,
     }
 }
 
-/// The lit colour of eight points of material `material` (when they share one).
+/// The lit colour of sixteen points of material `material` (when they share one).
 #[inline(always)]
 fn light8<V: Lanes>(
     ctx: &ShadeContext,
@@ -193,7 +193,7 @@ fn light8<V: Lanes>(
     }
 }
 
-/// The shadow maps' `V_j` for eight points (always inlined, see [`Visibility`]).
+/// The shadow maps' `V_j` for sixteen points (always inlined, see [`Visibility`]).
 struct ShadowLanes<'a, V: Lanes> {
     maps: &'a ShadowMaps,
     geom: &'a Geom8<V>,
@@ -206,7 +206,7 @@ impl<V: Lanes> Visibility<V> for ShadowLanes<'_, V> {
     }
 }
 
-/// Writes eight colours to `row` (a whole group: interleaved in registers; fewer lanes at a
+/// Writes sixteen colours to `row` (a whole group: interleaved in registers; fewer lanes at a
 /// tile's right edge: one by one).
 #[inline(always)]
 fn store8<V: Lanes>(c: V3<V>, row: &mut [Vec3]) {

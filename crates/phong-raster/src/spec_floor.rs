@@ -1,6 +1,6 @@
 //! Where a highlight is too faint to matter: per material and light, the cosine below which
 //! `ks ⊙ Ls · att · spot · V · cosᵅ` is under [`NEGLIGIBLE`] in every channel, so a group of
-//! eight samples whose cosines are all below it can skip the power (the dearest part of the
+//! sixteen samples whose cosines are all below it can skip the power (the dearest part of the
 //! light loop: a `log2` and an `exp2`).
 //!
 //! The bound is exact, not a guess: `att ≤ 1/a` (the constant coefficient; with `a = 0`

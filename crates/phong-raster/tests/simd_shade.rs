@@ -11,7 +11,7 @@ use phong_model::{
     SpecularModel, SpotLight, SurfacePoint, Vec3,
 };
 use phong_raster::shade8::{shade_points_at, Points8};
-use phong_raster::simd::Level;
+use phong_raster::simd::{Level, LANES};
 
 mod common;
 use common::rng::Rng;
@@ -96,7 +96,7 @@ fn random_lights(r: &mut Rng) -> Vec<Light> {
 fn random_points(r: &mut Rng) -> (Points8, Vec<(SurfacePoint, ShadingMaterial)>) {
     let mut pts = Points8::default();
     let mut scalar = Vec::new();
-    for lane in 0..8 {
+    for lane in 0..LANES {
         let p = Vec3::new(r.range(-2.0, 2.0), r.range(-2.0, 2.0), r.range(-2.0, 2.0));
         let point = SurfacePoint {
             position: p,
@@ -202,7 +202,7 @@ fn one_sided_back_face_gets_ambient_only() {
         Light::Point(PointLight::new(Vec3::new(0.0, 0.0, -3.0))),
     ];
     let mut pts = Points8::default();
-    for lane in 0..8 {
+    for lane in 0..LANES {
         pts.normal[2][lane] = 1.0;
         pts.view[2][lane] = -1.0;
         pts.ambient[0][lane] = 0.8;

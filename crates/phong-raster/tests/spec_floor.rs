@@ -1,7 +1,11 @@
 //! The highlight floors of `phong_raster::spec_floor` change a result by at most
-//! `NEGLIGIBLE` per light: eight points of one material (the only case the rasterizer uses
-//! floors for) under random point, spot and directional lights, bright ones included, shaded
-//! with and without the floors, for shininess from 1 to 512.
+//! `NEGLIGIBLE` per light, plus one rounding step of the result: a group of points of one
+//! material (the only case the rasterizer uses floors for) under random point, spot and
+//! directional lights, bright ones included, shaded with and without the floors, for shininess
+//! from 1 to 512. (The rounding step: a dropped term, however small, changes the partial sum it
+//! would have joined, and a later, larger term added to the two partial sums can round to
+//! neighbouring floats. Seen once in 20,000 groups: a 3.7·10⁻¹¹ term, a one-step difference of
+//! 0.154.)
 
 use glam::Vec3;
 use phong_model::light::SpotCone;
@@ -17,7 +21,7 @@ use phong_raster::spec_floor::{SpecFloors, NEGLIGIBLE};
 mod common;
 use common::rng::Rng;
 
-/// Groups of eight points.
+/// Groups of points.
 const GROUPS: usize = 20_000;
 
 /// The test's own draw on top of the shared generator.
@@ -65,7 +69,7 @@ fn lights(r: &mut Rng) -> Vec<Light> {
         .collect()
 }
 
-/// The largest difference, in units of `NEGLIGIBLE · lights`, between shading with and
+/// The largest difference beyond one rounding step, in units of `NEGLIGIBLE · lights`, between shading with and
 /// without floors, over the random groups; and how many groups differ at all.
 fn worst(model: SpecularModel) -> (f64, usize) {
     let mut r = Rng(7 + model as u64);
@@ -113,7 +117,10 @@ fn worst(model: SpecularModel) -> (f64, usize) {
             for (a, b) in e[c].to_array().iter().zip(f[c].to_array()) {
                 let d = (*a as f64 - b as f64).abs();
                 differing += (d > 0.0) as usize;
-                worst = worst.max(d / (NEGLIGIBLE as f64 * lights.len() as f64));
+                // One rounding step of the result: the gap from `a` to the next float away from 0.
+                let step = (f32::from_bits(a.abs().to_bits() + 1) - a.abs()) as f64;
+                let excess = (d - step).max(0.0);
+                worst = worst.max(excess / (NEGLIGIBLE as f64 * lights.len() as f64));
             }
         }
     }

@@ -1,24 +1,29 @@
-//! The AVX2+FMA [`Lanes`]: one `__m256` register.
+//! The AVX2+FMA [`Lanes`]: two `__m256` registers, sixteen lanes. Every operation is issued
+//! on both halves, so the two halves' dependency chains interleave: the light loop's long chains
+//! (square roots, reciprocals, the power's polynomials) of one half run while the other's wait.
 //!
 //! # Safety
 //! Every method executes AVX, AVX2 or FMA instructions. A value of [`Avx`] is only ever made
 //! inside code reached through an `#[target_feature(enable = "avx2,fma")]` function that is
 //! called after `is_x86_feature_detected!` confirmed both features: the type is private to the
 //! crate, and it is instantiated only in `shading::shade_tile_avx2` and
-//! `shade8::shade_points_avx2`, each called only right after a detection. The methods are `#[inline(always)]` so that, inlined there, the intrinsics
-//! compile to single instructions.
+//! `shade8::shade_points_avx2`, each called only right after a detection. The methods are
+//! `#[inline(always)]` so that, inlined there, the intrinsics compile to single instructions.
 
 use super::{LaneMask, Lanes, LANES};
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
-/// Eight lanes in a `ymm` register.
-#[derive(Clone, Copy, Debug)]
-pub struct Avx(__m256);
+/// Lanes per register.
+const HALF: usize = LANES / 2;
 
-/// A lane mask in a `ymm` register (all bits set for true).
+/// Sixteen lanes in two `ymm` registers (lanes 0–7, 8–15).
 #[derive(Clone, Copy, Debug)]
-pub struct AvxMask(__m256);
+pub struct Avx(__m256, __m256);
+
+/// A lane mask in two `ymm` registers (all bits set for true).
+#[derive(Clone, Copy, Debug)]
+pub struct AvxMask(__m256, __m256);
 
 /// Mantissa bits of an `f32`.
 const MANTISSA_MASK: i32 = 0x007f_ffff;
@@ -29,6 +34,19 @@ const EXPONENT_BIAS: i32 = 127;
 /// Bits of the mantissa field.
 const MANTISSA_BITS: i32 = 23;
 
+/// The function `op` (a path, not a closure: see `shade8::Visibility` on closures compiled
+/// without the caller's features) on both halves of `a` (and `b`).
+macro_rules! both {
+    ($ty:ident, $op:expr, $a:expr) => {{
+        let (a0, a1) = ($a.0, $a.1);
+        $ty(($op)(a0), ($op)(a1))
+    }};
+    ($ty:ident, $op:expr, $a:expr, $b:expr) => {{
+        let (a0, a1, b0, b1) = ($a.0, $a.1, $b.0, $b.1);
+        $ty(($op)(a0, b0), ($op)(a1, b1))
+    }};
+}
+
 macro_rules! binary {
     ($tr:ident, $f:ident, $intr:ident) => {
         impl $tr for Avx {
@@ -36,7 +54,7 @@ macro_rules! binary {
             #[inline(always)]
             fn $f(self, o: Avx) -> Avx {
                 // SAFETY: see the module documentation.
-                Avx(unsafe { $intr(self.0, o.0) })
+                unsafe { Avx($intr(self.0, o.0), $intr(self.1, o.1)) }
             }
         }
     };
@@ -51,7 +69,10 @@ impl Neg for Avx {
     #[inline(always)]
     fn neg(self) -> Avx {
         // SAFETY: see the module documentation. Flipping the sign bit is exact negation.
-        Avx(unsafe { _mm256_xor_ps(self.0, _mm256_set1_ps(-0.0)) })
+        unsafe {
+            let s = _mm256_set1_ps(-0.0);
+            Avx(_mm256_xor_ps(self.0, s), _mm256_xor_ps(self.1, s))
+        }
     }
 }
 
@@ -60,7 +81,7 @@ impl BitAnd for AvxMask {
     #[inline(always)]
     fn bitand(self, o: Self) -> Self {
         // SAFETY: see the module documentation.
-        AvxMask(unsafe { _mm256_and_ps(self.0, o.0) })
+        unsafe { AvxMask(_mm256_and_ps(self.0, o.0), _mm256_and_ps(self.1, o.1)) }
     }
 }
 
@@ -69,7 +90,7 @@ impl BitOr for AvxMask {
     #[inline(always)]
     fn bitor(self, o: Self) -> Self {
         // SAFETY: see the module documentation.
-        AvxMask(unsafe { _mm256_or_ps(self.0, o.0) })
+        unsafe { AvxMask(_mm256_or_ps(self.0, o.0), _mm256_or_ps(self.1, o.1)) }
     }
 }
 
@@ -78,7 +99,10 @@ impl Not for AvxMask {
     #[inline(always)]
     fn not(self) -> Self {
         // SAFETY: see the module documentation.
-        AvxMask(unsafe { _mm256_xor_ps(self.0, _mm256_castsi256_ps(_mm256_set1_epi32(-1))) })
+        unsafe {
+            let ones = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+            AvxMask(_mm256_xor_ps(self.0, ones), _mm256_xor_ps(self.1, ones))
+        }
     }
 }
 
@@ -86,18 +110,24 @@ impl LaneMask for AvxMask {
     #[inline(always)]
     fn any(self) -> bool {
         // SAFETY: see the module documentation.
-        unsafe { _mm256_movemask_ps(self.0) != 0 }
+        unsafe { _mm256_movemask_ps(_mm256_or_ps(self.0, self.1)) != 0 }
     }
     #[inline(always)]
     fn from_bools(b: [bool; LANES]) -> Self {
         let m = b.map(|x| if x { -1i32 } else { 0 });
-        // SAFETY: see the module documentation; the array is 32 bytes, read unaligned.
-        AvxMask(unsafe { _mm256_castsi256_ps(_mm256_loadu_si256(m.as_ptr().cast())) })
+        // SAFETY: see the module documentation; the array is 64 bytes, read unaligned.
+        unsafe {
+            let p = m.as_ptr();
+            AvxMask(
+                _mm256_castsi256_ps(_mm256_loadu_si256(p.cast())),
+                _mm256_castsi256_ps(_mm256_loadu_si256(p.add(HALF).cast())),
+            )
+        }
     }
     #[inline(always)]
     fn to_bools(self) -> [bool; LANES] {
         // SAFETY: see the module documentation.
-        let bits = unsafe { _mm256_movemask_ps(self.0) };
+        let bits = unsafe { _mm256_movemask_ps(self.0) | (_mm256_movemask_ps(self.1) << HALF) };
         std::array::from_fn(|i| bits & (1 << i) != 0)
     }
 }
@@ -107,141 +137,260 @@ impl Lanes for Avx {
     #[inline(always)]
     fn splat(x: f32) -> Self {
         // SAFETY: see the module documentation.
-        Avx(unsafe { _mm256_set1_ps(x) })
+        unsafe {
+            let v = _mm256_set1_ps(x);
+            Avx(v, v)
+        }
     }
     #[inline(always)]
     fn load(a: &[f32; LANES]) -> Self {
-        // SAFETY: see the module documentation; `a` is 8 floats, read unaligned.
-        Avx(unsafe { _mm256_loadu_ps(a.as_ptr()) })
+        // SAFETY: see the module documentation; `a` is 16 floats, read unaligned.
+        unsafe {
+            Avx(
+                _mm256_loadu_ps(a.as_ptr()),
+                _mm256_loadu_ps(a.as_ptr().add(HALF)),
+            )
+        }
     }
     #[inline(always)]
     fn to_array(self) -> [f32; LANES] {
         let mut a = [0.0; LANES];
-        // SAFETY: see the module documentation; `a` has room for 8 floats.
-        unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
+        // SAFETY: see the module documentation; `a` has room for 16 floats.
+        unsafe {
+            _mm256_storeu_ps(a.as_mut_ptr(), self.0);
+            _mm256_storeu_ps(a.as_mut_ptr().add(HALF), self.1);
+        }
         a
     }
     #[inline(always)]
     fn from_fn(f: impl Fn(usize) -> f32) -> Self {
         // SAFETY: see the module documentation.
-        Avx(unsafe { _mm256_setr_ps(f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7)) })
+        unsafe {
+            Avx(
+                _mm256_setr_ps(f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7)),
+                _mm256_setr_ps(f(8), f(9), f(10), f(11), f(12), f(13), f(14), f(15)),
+            )
+        }
     }
     #[inline(always)]
     fn mul_add(self, b: Self, c: Self) -> Self {
         // SAFETY: see the module documentation.
-        Avx(unsafe { _mm256_fmadd_ps(self.0, b.0, c.0) })
+        unsafe {
+            Avx(
+                _mm256_fmadd_ps(self.0, b.0, c.0),
+                _mm256_fmadd_ps(self.1, b.1, c.1),
+            )
+        }
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
         // SAFETY: see the module documentation.
-        Avx(unsafe { _mm256_sqrt_ps(self.0) })
+        unsafe { both!(Avx, _mm256_sqrt_ps, self) }
+    }
+    #[inline(always)]
+    fn rsqrt(self) -> Self {
+        // SAFETY: see the module documentation.
+        unsafe { both!(Avx, rsqrt8, self) }
+    }
+    #[inline(always)]
+    fn recip(self) -> Self {
+        // SAFETY: see the module documentation.
+        unsafe { both!(Avx, recip8, self) }
     }
     #[inline(always)]
     fn max(self, o: Self) -> Self {
         // SAFETY: see the module documentation. `maxps` returns its second operand when
         // either is NaN: exactly `if a > b { a } else { b }`.
-        Avx(unsafe { _mm256_max_ps(self.0, o.0) })
+        unsafe { both!(Avx, _mm256_max_ps, self, o) }
     }
     #[inline(always)]
     fn min(self, o: Self) -> Self {
         // SAFETY: see the module documentation.
-        Avx(unsafe { _mm256_min_ps(self.0, o.0) })
+        unsafe { both!(Avx, _mm256_min_ps, self, o) }
     }
     #[inline(always)]
     fn lt(self, o: Self) -> AvxMask {
         // SAFETY: see the module documentation.
-        AvxMask(unsafe { _mm256_cmp_ps::<_CMP_LT_OQ>(self.0, o.0) })
+        unsafe { both!(AvxMask, _mm256_cmp_ps::<_CMP_LT_OQ>, self, o) }
     }
     #[inline(always)]
     fn gt(self, o: Self) -> AvxMask {
         // SAFETY: see the module documentation.
-        AvxMask(unsafe { _mm256_cmp_ps::<_CMP_GT_OQ>(self.0, o.0) })
+        unsafe { both!(AvxMask, _mm256_cmp_ps::<_CMP_GT_OQ>, self, o) }
     }
     #[inline(always)]
     fn eq(self, o: Self) -> AvxMask {
         // SAFETY: see the module documentation.
-        AvxMask(unsafe { _mm256_cmp_ps::<_CMP_EQ_OQ>(self.0, o.0) })
+        unsafe { both!(AvxMask, _mm256_cmp_ps::<_CMP_EQ_OQ>, self, o) }
     }
     #[inline(always)]
     fn select(m: AvxMask, a: Self, b: Self) -> Self {
         // SAFETY: see the module documentation. `blendv` takes the second source where the
         // mask's sign bit is set.
-        Avx(unsafe { _mm256_blendv_ps(b.0, a.0, m.0) })
+        unsafe {
+            Avx(
+                _mm256_blendv_ps(b.0, a.0, m.0),
+                _mm256_blendv_ps(b.1, a.1, m.1),
+            )
+        }
     }
     #[inline(always)]
     fn round(self) -> Self {
         // SAFETY: see the module documentation.
-        Avx(unsafe { _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0) })
+        unsafe {
+            both!(
+                Avx,
+                _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>,
+                self
+            )
+        }
     }
     #[inline(always)]
     fn split_exponent(self) -> (Self, Self) {
         // SAFETY: see the module documentation.
         unsafe {
-            let bits = _mm256_castps_si256(self.0);
-            let biased = _mm256_srli_epi32::<MANTISSA_BITS>(bits);
-            let e = _mm256_cvtepi32_ps(_mm256_sub_epi32(biased, _mm256_set1_epi32(EXPONENT_BIAS)));
-            let m = _mm256_or_si256(
-                _mm256_and_si256(bits, _mm256_set1_epi32(MANTISSA_MASK)),
-                _mm256_set1_epi32(ONE_BITS),
-            );
-            (Avx(e), Avx(_mm256_castsi256_ps(m)))
+            let (e0, m0) = split_exponent8(self.0);
+            let (e1, m1) = split_exponent8(self.1);
+            (Avx(e0, e1), Avx(m0, m1))
         }
     }
     #[inline(always)]
     fn scale_pow2(self, n: Self) -> Self {
         // SAFETY: see the module documentation.
-        unsafe {
-            let ni = _mm256_cvtps_epi32(n.0);
-            let bits = _mm256_slli_epi32::<MANTISSA_BITS>(_mm256_add_epi32(
-                ni,
-                _mm256_set1_epi32(EXPONENT_BIAS),
-            ));
-            Avx(_mm256_mul_ps(self.0, _mm256_castsi256_ps(bits)))
-        }
+        unsafe { both!(Avx, scale_pow2_8, self, n) }
     }
     #[inline(always)]
     fn load_pairs(a: &[[f32; 2]; LANES]) -> (Self, Self) {
-        // SAFETY: see the module documentation; `a` is 16 contiguous floats, read unaligned.
+        // SAFETY: see the module documentation; `a` is 32 contiguous floats, read unaligned.
         unsafe {
             let p = a.as_ptr().cast::<f32>();
-            // lo = x0 y0 x1 y1 | x2 y2 x3 y3, hi = x4 y4 x5 y5 | x6 y6 x7 y7.
-            let lo = _mm256_loadu_ps(p);
-            let hi = _mm256_loadu_ps(p.add(8));
-            // Per 128-bit half: x0 x1 x4 x5 | x2 x3 x6 x7 (and the same for y) ...
-            let xs = _mm256_shuffle_ps::<0b10_00_10_00>(lo, hi);
-            let ys = _mm256_shuffle_ps::<0b11_01_11_01>(lo, hi);
-            // ... then the middle 64-bit quarters swap places: x0 … x7.
-            let xs = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_castps_pd(xs));
-            let ys = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_castps_pd(ys));
-            (Avx(_mm256_castpd_ps(xs)), Avx(_mm256_castpd_ps(ys)))
+            let (x0, y0) = load_pairs8(p);
+            let (x1, y1) = load_pairs8(p.add(2 * HALF));
+            (Avx(x0, x1), Avx(y0, y1))
         }
     }
     #[inline(always)]
     fn store_xyz(x: Self, y: Self, z: Self, out: &mut [f32; 3 * LANES]) {
-        // Output float `k` (of 24) is component `k % 3` of triple `k / 3`. Each output vector
-        // moves the triples' lanes into place with one permute per input, then blends the
-        // components: positions holding x, y and z take them from the permuted x, y and z.
-        // SAFETY: see the module documentation; `out` has room for 24 floats.
+        // SAFETY: see the module documentation; `out` has room for 48 floats.
         unsafe {
-            let (x, y, z) = (x.0, y.0, z.0);
-            // Floats 0–7: triples 0 0 0 1 1 1 2 2, components x y z x y z x y.
-            let i0 = _mm256_setr_epi32(0, 0, 0, 1, 1, 1, 2, 2);
-            let o0 = interleave_part::<0b1001_0010, 0b0010_0100>(x, y, z, i0);
-            // Floats 8–15: triples 2 3 3 3 4 4 4 5, components z x y z x y z x.
-            let i1 = _mm256_setr_epi32(2, 3, 3, 3, 4, 4, 4, 5);
-            let o1 = interleave_part::<0b0010_0100, 0b0100_1001>(x, y, z, i1);
-            // Floats 16–23: triples 5 5 6 6 6 7 7 7, components y z x y z x y z.
-            let i2 = _mm256_setr_epi32(5, 5, 6, 6, 6, 7, 7, 7);
-            let o2 = interleave_part::<0b0100_1001, 0b1001_0010>(x, y, z, i2);
             let p = out.as_mut_ptr();
-            _mm256_storeu_ps(p, o0);
-            _mm256_storeu_ps(p.add(8), o1);
-            _mm256_storeu_ps(p.add(16), o2);
+            store_xyz8(x.0, y.0, z.0, p);
+            store_xyz8(x.1, y.1, z.1, p.add(3 * HALF));
         }
     }
 }
 
-/// One output vector of [`Avx::store_xyz`]: lanes `idx` of `x`, `y` and `z`, taking `y` where
+/// `1/√x` from the 12-bit estimate and one Newton–Raphson step, `y·(3/2 − (x/2)·y²)`.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[inline(always)]
+unsafe fn rsqrt8(x: __m256) -> __m256 {
+    // SAFETY: the caller guarantees AVX2 and FMA.
+    unsafe {
+        let y = _mm256_rsqrt_ps(x);
+        let half_xy = _mm256_mul_ps(_mm256_mul_ps(x, _mm256_set1_ps(0.5)), y);
+        _mm256_mul_ps(y, _mm256_fnmadd_ps(half_xy, y, _mm256_set1_ps(1.5)))
+    }
+}
+
+/// `1/x` from the 12-bit estimate and one Newton–Raphson step, `y·(2 − x·y)`.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[inline(always)]
+unsafe fn recip8(x: __m256) -> __m256 {
+    // SAFETY: the caller guarantees AVX2 and FMA.
+    unsafe {
+        let y = _mm256_rcp_ps(x);
+        _mm256_mul_ps(y, _mm256_fnmadd_ps(x, y, _mm256_set1_ps(2.0)))
+    }
+}
+
+/// [`Lanes::split_exponent`] of eight lanes.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[inline(always)]
+unsafe fn split_exponent8(x: __m256) -> (__m256, __m256) {
+    // SAFETY: the caller guarantees AVX2.
+    unsafe {
+        let bits = _mm256_castps_si256(x);
+        let biased = _mm256_srli_epi32::<MANTISSA_BITS>(bits);
+        let e = _mm256_cvtepi32_ps(_mm256_sub_epi32(biased, _mm256_set1_epi32(EXPONENT_BIAS)));
+        let m = _mm256_or_si256(
+            _mm256_and_si256(bits, _mm256_set1_epi32(MANTISSA_MASK)),
+            _mm256_set1_epi32(ONE_BITS),
+        );
+        (e, _mm256_castsi256_ps(m))
+    }
+}
+
+/// [`Lanes::scale_pow2`] of eight lanes.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[inline(always)]
+unsafe fn scale_pow2_8(x: __m256, n: __m256) -> __m256 {
+    // SAFETY: the caller guarantees AVX2.
+    unsafe {
+        let ni = _mm256_cvtps_epi32(n);
+        let bits = _mm256_slli_epi32::<MANTISSA_BITS>(_mm256_add_epi32(
+            ni,
+            _mm256_set1_epi32(EXPONENT_BIAS),
+        ));
+        _mm256_mul_ps(x, _mm256_castsi256_ps(bits))
+    }
+}
+
+/// Eight `(x, y)` pairs at `p` (16 floats) as the vectors of their `x` and their `y`.
+///
+/// # Safety
+/// The CPU must support AVX2 and `p` must be readable for 16 floats.
+#[inline(always)]
+unsafe fn load_pairs8(p: *const f32) -> (__m256, __m256) {
+    // SAFETY: the caller guarantees AVX2 and the 16 floats.
+    unsafe {
+        // lo = x0 y0 x1 y1 | x2 y2 x3 y3, hi = x4 y4 x5 y5 | x6 y6 x7 y7.
+        let lo = _mm256_loadu_ps(p);
+        let hi = _mm256_loadu_ps(p.add(8));
+        // Per 128-bit half: x0 x1 x4 x5 | x2 x3 x6 x7 (and the same for y) ...
+        let xs = _mm256_shuffle_ps::<0b10_00_10_00>(lo, hi);
+        let ys = _mm256_shuffle_ps::<0b11_01_11_01>(lo, hi);
+        // ... then the middle 64-bit quarters swap places: x0 … x7.
+        let xs = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_castps_pd(xs));
+        let ys = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_castps_pd(ys));
+        (_mm256_castpd_ps(xs), _mm256_castpd_ps(ys))
+    }
+}
+
+/// Writes lane `l` of `x`, `y`, `z` to `p[3l]`, `p[3l + 1]`, `p[3l + 2]` for eight lanes.
+///
+/// # Safety
+/// The CPU must support AVX2 and `p` must be writable for 24 floats.
+#[inline(always)]
+unsafe fn store_xyz8(x: __m256, y: __m256, z: __m256, p: *mut f32) {
+    // Output float `k` (of 24) is component `k % 3` of triple `k / 3`. Each output vector
+    // moves the triples' lanes into place with one permute per input, then blends the
+    // components: positions holding x, y and z take them from the permuted x, y and z.
+    // SAFETY: the caller guarantees AVX2 and the 24 floats.
+    unsafe {
+        // Floats 0–7: triples 0 0 0 1 1 1 2 2, components x y z x y z x y.
+        let i0 = _mm256_setr_epi32(0, 0, 0, 1, 1, 1, 2, 2);
+        let o0 = interleave_part::<0b1001_0010, 0b0010_0100>(x, y, z, i0);
+        // Floats 8–15: triples 2 3 3 3 4 4 4 5, components z x y z x y z x.
+        let i1 = _mm256_setr_epi32(2, 3, 3, 3, 4, 4, 4, 5);
+        let o1 = interleave_part::<0b0010_0100, 0b0100_1001>(x, y, z, i1);
+        // Floats 16–23: triples 5 5 6 6 6 7 7 7, components y z x y z x y z.
+        let i2 = _mm256_setr_epi32(5, 5, 6, 6, 6, 7, 7, 7);
+        let o2 = interleave_part::<0b0100_1001, 0b1001_0010>(x, y, z, i2);
+        _mm256_storeu_ps(p, o0);
+        _mm256_storeu_ps(p.add(8), o1);
+        _mm256_storeu_ps(p.add(16), o2);
+    }
+}
+
+/// One output vector of [`store_xyz8`]: lanes `idx` of `x`, `y` and `z`, taking `y` where
 /// `BY` has a bit set and `z` where `BZ` has (`x` elsewhere).
 ///
 /// # Safety

@@ -1,4 +1,4 @@
-//! `log2`, `exp2` and `pow` on eight lanes, accurate to a few ulp (no table, no approximation
+//! `log2`, `exp2` and `pow` on sixteen lanes, accurate to a few ulp (no table, no approximation
 //! beyond `f32` rounding; the polynomials are evaluated by Estrin's scheme for a short
 //! dependency chain): the formula may not be approximated, so `max(0, r·v)^α` needs a real
 //! power.

@@ -1,4 +1,4 @@
-//! Eight-lane `f32` vectors for the shading pass: one trait ([`Lanes`]) with two implementations,
+//! Sixteen-lane `f32` vectors for the shading pass: one trait ([`Lanes`]) with two implementations,
 //! AVX2+FMA (`avx2::Avx`, chosen at run time when the CPU has both) and a portable one
 //! ([`portable::Portable`], plain arrays, for every other CPU), plus the transcendental
 //! functions the formula needs ([`math`]).
@@ -7,7 +7,13 @@
 //! `#[target_feature(enable = "avx2,fma")]` entry point (see [`crate::shading`]) and as plain
 //! code. Every operation of the trait is IEEE-exact in both (`+ − × ÷ √`, fused multiply-add,
 //! compare, select), so the two agree to the last bit except where the portable fused
-//! multiply-add is not fused (see [`portable`]).
+//! multiply-add is not fused (see [`portable`]) and in [`Lanes::rsqrt`] and [`Lanes::recip`],
+//! which AVX2 computes from the hardware's estimates (about 2⁻²² relative).
+//!
+//! Sixteen lanes rather than eight: on AVX2 every operation is issued on two registers, so the
+//! light loop's long dependency chains of one half overlap the other's (measured: spheres with
+//! 8 lights 75.0 → 70.7 ms a frame at 1920×1080). The types and functions named `…8`
+//! (`shade8`, `Geom8`, `surfaces8`) keep the names they had when a group was eight lanes.
 
 pub mod math;
 pub mod portable;
@@ -41,8 +47,8 @@ impl Level {
     }
 }
 
-/// The number of lanes: 8 pixels are shaded at a time.
-pub const LANES: usize = 8;
+/// The number of lanes: 16 samples are shaded at a time (on AVX2, in two registers).
+pub const LANES: usize = 16;
 
 /// A per-lane boolean, the result of a comparison.
 pub trait LaneMask:
@@ -50,13 +56,13 @@ pub trait LaneMask:
 {
     /// Whether any lane is set.
     fn any(self) -> bool;
-    /// The mask from eight booleans.
+    /// The mask from sixteen booleans.
     fn from_bools(b: [bool; LANES]) -> Self;
-    /// The mask as eight booleans.
+    /// The mask as sixteen booleans.
     fn to_bools(self) -> [bool; LANES];
 }
 
-/// Eight `f32` lanes with the operations the shading formula needs.
+/// Sixteen `f32` lanes with the operations the shading formula needs.
 ///
 /// `max`/`min` follow the x86 rule (`if a > b { a } else { b }`): a NaN in `self` gives `other`,
 /// so `x.max(0)` turns NaN into 0 like `f32::max` does.
@@ -83,6 +89,12 @@ pub trait Lanes:
     fn mul_add(self, b: Self, c: Self) -> Self;
     /// Square root, correctly rounded.
     fn sqrt(self) -> Self;
+    /// `1/√self`, to about 2⁻²² relative: on AVX2 the hardware estimate refined by one
+    /// Newton–Raphson step (no division or square root, which share one slow unit; the estimate
+    /// differs between CPU makers in its last bits), exactly `1/√x` on the portable lanes.
+    fn rsqrt(self) -> Self;
+    /// `1/self`, to about 2⁻²² relative, in the same way as [`Lanes::rsqrt`].
+    fn recip(self) -> Self;
     /// `if self > other { self } else { other }`.
     fn max(self, other: Self) -> Self;
     /// `if self < other { self } else { other }`.
@@ -102,9 +114,9 @@ pub trait Lanes:
     fn split_exponent(self) -> (Self, Self);
     /// `self · 2^n` for integer-valued `n` in `[−126, 127]`.
     fn scale_pow2(self, n: Self) -> Self;
-    /// The first and the second members of eight pairs, as two vectors (`a[l][0]`, `a[l][1]`).
+    /// The first and the second members of sixteen pairs, as two vectors (`a[l][0]`, `a[l][1]`).
     fn load_pairs(a: &[[f32; 2]; LANES]) -> (Self, Self);
-    /// Writes lane `l` of `x`, `y`, `z` to `out[3l]`, `out[3l + 1]`, `out[3l + 2]`: eight
+    /// Writes lane `l` of `x`, `y`, `z` to `out[3l]`, `out[3l + 1]`, `out[3l + 2]`: sixteen
     /// interleaved triples (colours in the layout of `[Vec3; 8]`).
     fn store_xyz(x: Self, y: Self, z: Self, out: &mut [f32; 3 * LANES]);
 }
@@ -112,7 +124,7 @@ pub trait Lanes:
 /// A 3-vector of lanes (structure of arrays).
 #[derive(Clone, Copy)]
 pub struct V3<V> {
-    /// x of the eight vectors.
+    /// x of the sixteen vectors.
     pub x: V,
     /// y.
     pub y: V,
@@ -235,7 +247,7 @@ mod tests {
     use super::portable::Portable;
     use super::*;
 
-    /// Sixteen distinct floats as eight pairs.
+    /// Thirty-two distinct floats as sixteen pairs.
     fn pairs() -> [[f32; 2]; LANES] {
         std::array::from_fn(|l| [l as f32 + 0.25, -(l as f32) - 0.5])
     }

@@ -1,4 +1,4 @@
-//! The portable [`Lanes`]: eight `f32` in an array, every operation a loop the compiler may
+//! The portable [`Lanes`]: sixteen `f32` in an array, every operation a loop the compiler may
 //! vectorize for whatever the target offers. Used where AVX2+FMA is missing, and by the tests
 //! that check the AVX2 path against it.
 //!
@@ -10,11 +10,11 @@
 use super::{LaneMask, Lanes, LANES};
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
-/// Eight lanes as an array.
+/// Sixteen lanes as an array.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Portable(pub [f32; LANES]);
 
-/// Eight booleans.
+/// Sixteen booleans.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PortableMask(pub [bool; LANES]);
 
@@ -130,6 +130,14 @@ impl Lanes for Portable {
     #[inline(always)]
     fn sqrt(self) -> Self {
         Portable(map(self.0, f32::sqrt))
+    }
+    #[inline(always)]
+    fn rsqrt(self) -> Self {
+        Portable(map(self.0, |x| 1.0 / x.sqrt()))
+    }
+    #[inline(always)]
+    fn recip(self) -> Self {
+        Portable(map(self.0, |x| 1.0 / x))
     }
     #[inline(always)]
     fn max(self, o: Self) -> Self {

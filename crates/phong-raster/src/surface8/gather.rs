@@ -1,6 +1,6 @@
-//! The gather step of [`super::surfaces8`]: for each of eight samples, which primitive it shows
+//! The gather step of [`super::surfaces8`]: for each of sixteen samples, which primitive it shows
 //! and references to that primitive's data (normals, sphere, plane, material), so the
-//! lane vectors can be built straight from them. Eight triangles — the common case — take a
+//! lane vectors can be built straight from them. Sixteen triangles — the common case — take a
 //! path without data-dependent branches.
 
 use crate::scene_data::{
@@ -96,7 +96,7 @@ pub(super) struct Gathered<'a> {
     pub any_special: bool,
 }
 
-/// Gathers the lanes of the ids `ids` (at most eight).
+/// Gathers the lanes of the ids `ids` (at most sixteen).
 #[inline(always)]
 pub(super) fn gather<'a>(data: &'a SceneData, ids: &[u32]) -> Gathered<'a> {
     let n = ids.len().min(LANES);
@@ -116,7 +116,7 @@ pub(super) fn gather<'a>(data: &'a SceneData, ids: &[u32]) -> Gathered<'a> {
     };
     let tri_count = data.triangle_count();
     if n == LANES && ids.iter().all(|&id| id.wrapping_sub(1) < tri_count) {
-        // Eight triangles: the common case, gathered without a data-dependent branch.
+        // Sixteen triangles: the common case, gathered without a data-dependent branch.
         let mut modes = 0u32;
         let mut textured = 0u32;
         let m0 = data.tri_shade[(ids[0] - 1) as usize].info & INFO_MATERIAL_MASK;

@@ -1,14 +1,16 @@
-//! The shading points of eight samples at once: the SIMD form of [`crate::surface`]. Each lane's
+//! The shading points of sixteen samples at once: the SIMD form of [`crate::surface`]. Each lane's
 //! primitive data (triangle normals, sphere centre, plane) is gathered into structure-of-arrays
 //! form. A triangle's point comes from what the visibility pass left at the sample — the
 //! perspective-correct barycentric weights (interpolating the normals) and the depth key `1/z`
 //! (the distance along the tracer's unit primary ray) — with no re-intersection; spheres and
 //! planes are intersected exactly with the tracer's formulas (plain `+ − × ÷ √`, no fused
-//! multiply-add; only the ray's divisions by the image size are products with reciprocals).
+//! multiply-add; only the ray's divisions by the image size are products with reciprocals, and
+//! the ray is normalized by [`Lanes::rsqrt`]). Triangles' `1/key` and unit normals come from
+//! [`Lanes::recip`] and [`Lanes::rsqrt`] (about 2⁻²² relative).
 //! Snapping the vertices to 1/256 sample moves a triangle's point by far less than a pixel's
 //! footprint, so the two back ends still agree to rounding away from silhouettes.
 //!
-//! The common case — eight samples of smooth, untextured triangles of one material — stays on
+//! The common case — sixteen samples of smooth, untextured triangles of one material — stays on
 //! the fast path; texture lookups, Gouraud colours, clipped pieces (no weights: the ray is
 //! intersected, per lane) and degenerate normals are finished per lane.
 
@@ -25,9 +27,17 @@ use glam::Vec3;
 use std::ops::{Add, Neg, Sub};
 
 /// Lane `l` holds `l`: the column offsets of a group's samples.
-const LANE_STEPS: [f32; LANES] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
+const LANE_STEPS: [f32; LANES] = {
+    let mut a = [0.0; LANES];
+    let mut l = 0;
+    while l < LANES {
+        a[l] = l as f32;
+        l += 1;
+    }
+    a
+};
 
-/// Eight lit points, and for lanes not to light their final colour.
+/// Sixteen lit points, and for lanes not to light their final colour.
 pub struct Surfaces8<V: Lanes> {
     /// Geometry of the lanes.
     pub geom: Geom8<V>,
@@ -42,7 +52,7 @@ pub struct Surfaces8<V: Lanes> {
     pub material: Option<u32>,
 }
 
-/// What the visibility pass left at up to eight neighbouring samples of a row.
+/// What the visibility pass left at up to sixteen neighbouring samples of a row.
 pub struct Hits<'a> {
     /// Primitive ids.
     pub ids: &'a [u32],
@@ -53,14 +63,15 @@ pub struct Hits<'a> {
 }
 
 /// Unit primary rays of samples `(i0 + k, j)` as `CameraRays::direction` computes them, with
-/// its divisions by the image size and the grid replaced by products with reciprocals (a
-/// last-bit difference).
+/// its divisions by the image size and the grid replaced by products with reciprocals and the
+/// normalization by [`Lanes::rsqrt`] (last-bit differences).
 #[inline(always)]
 fn primary_dirs<V: Lanes>(view: &View, i0: u32, j: u32) -> V3<V> {
     let r = &view.rays;
-    // `View::image_point` of the eight samples, `(i + ½) / a`, in one division: `i0 + ½ + l`
-    // is exact in `f32` (columns are far below 2²²), so every lane is the scalar value.
-    let x = (V::splat(i0 as f32 + 0.5) + V::load(&LANE_STEPS)) / V::splat(view.grid.a as f32);
+    // `View::image_point` of the sixteen samples, `(i + ½) / a`, as `(i + ½)·(1/a)`: `i0 + ½ + l`
+    // is exact in `f32` (columns are far below 2²²), so every lane is the scalar value where
+    // `a` is a power of two (one sample, 2×2, 4×4) and within a last bit otherwise.
+    let x = (V::splat(i0 as f32 + 0.5) + V::load(&LANE_STEPS)) * V::splat(1.0 / view.grid.a as f32);
     let (_, y) = view.image_point(i0, j);
     let sx = (x * V::splat(2.0 / r.width) - V::splat(1.0))
         * V::splat(r.tan_half_fov)
@@ -69,10 +80,10 @@ fn primary_dirs<V: Lanes>(view: &View, i0: u32, j: u32) -> V3<V> {
     let dir = V3::splat(r.forward)
         .add(V3::splat(r.right).scale(sx))
         .add(V3::splat(r.up).scale(sy));
-    dir.scale(V::splat(1.0) / dir.dot(dir).sqrt())
+    dir.scale(dir.dot(dir).rsqrt())
 }
 
-/// The common case of [`surfaces8`], without its bookkeeping: eight samples that all show
+/// The common case of [`surfaces8`], without its bookkeeping: sixteen samples that all show
 /// smooth (Phong-mode), untextured triangles of one material, with usable normals. Gives their
 /// geometry and the material — the same values `surfaces8` computes for them, by the same
 /// operations — or `None` for any other group (which `surfaces8` then handles).
@@ -118,7 +129,7 @@ pub fn smooth_triangles8<V: Lanes>(
     if (unusable(len2) | !u.eq(u)).any() {
         return None;
     }
-    let unit = normal.scale(V::splat(1.0) / len2.sqrt());
+    let unit = normal.scale(len2.rsqrt());
     let geom = Geom8 {
         p: position,
         n: unit,
@@ -134,10 +145,10 @@ pub fn smooth_triangles8<V: Lanes>(
 /// hit is `eye + d·t` with `t = z / (d·f)`, no re-intersection.
 #[inline(always)]
 fn triangle_hit<V: Lanes>(key: V, bu: V, bv: V, d: &V3<V>, forward: Vec3) -> [V; 4] {
-    let inv_key = V::splat(1.0) / key;
+    let inv_key = key.recip();
     let (u, v) = (bu * inv_key, bv * inv_key);
     let w = V::splat(1.0) - u - v;
-    let t = inv_key / d.dot(V3::splat(forward));
+    let t = inv_key * d.dot(V3::splat(forward)).recip();
     [u, v, w, t]
 }
 
@@ -155,7 +166,7 @@ fn unusable<V: Lanes>(len2: V) -> V::Mask {
     !len2.gt(zero) | !(len2 * zero).eq(zero)
 }
 
-/// Vertex normal `k` of eight triangles, as lanes.
+/// Vertex normal `k` of sixteen triangles, as lanes.
 #[inline(always)]
 fn corner<V: Lanes>(recs: &[&TriShade; LANES], k: usize) -> V3<V> {
     V3 {
@@ -246,7 +257,7 @@ pub fn surfaces8<V: Lanes>(
     }
     let position = eye.add(d.scale(t));
     let len2 = normal.dot(normal);
-    let unit = normal.scale(V::splat(1.0) / len2.sqrt());
+    let unit = normal.scale(len2.rsqrt());
     let view_dir = d.neg();
     // A zero or non-finite normal (degenerate triangle, hit at a centre) or a clipped
     // triangle piece (no weights: NaN) takes the slow path, which intersects the ray.
@@ -324,7 +335,7 @@ pub fn surfaces8<V: Lanes>(
     }
 }
 
-/// The lanes of one colour field of eight materials.
+/// The lanes of one colour field of sixteen materials.
 #[inline(always)]
 fn lanes3_of<V: Lanes>(
     m: &[&phong_model::ShadingMaterial; LANES],
