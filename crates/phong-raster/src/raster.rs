@@ -256,12 +256,16 @@ fn draw<const IDS: bool>(
         // for where it starts or stops being non-negative instead of testing every sample of
         // the bounding box (thin triangles have boxes far larger than their runs).
         if let Some((lo, hi)) = row_run(&e_row, &di, last) {
-            for s in lo..=hi {
-                let e: [i64; 3] = std::array::from_fn(|k| e_row[k] + s * di[k]);
-                let key = kj + s as f32 * plane.di;
-                let idx = row + (i0 + s - r.x0 as i64) as usize;
-                win.put::<IDS>(t, idx, key, &e);
-            }
+            let start = row + (i0 + lo - r.x0 as i64) as usize;
+            let end = start + (hi - lo) as usize + 1;
+            win.put_run::<IDS>(
+                t,
+                start..end,
+                kj + lo as f32 * plane.di,
+                plane.di,
+                |k| e_row[k] + lo * di[k],
+                &di,
+            );
         }
         e_row[0] += dj[0];
         e_row[1] += dj[1];
@@ -305,6 +309,48 @@ struct Winner {
 }
 
 impl Winner {
+    /// The depth test and the writes of the run of samples `idx` of one row, every one of them
+    /// inside the triangle: keys `key0 + s·dkey` for the run's `s`-th sample, the barycentric
+    /// pair from the edge functions `e0(k)` at the run's first sample, stepped by `di` in
+    /// `f32` (within a few ulp of [`Winner::put`]'s exact pair). One slice per buffer, so the
+    /// loop has no bounds checks.
+    #[inline(always)]
+    fn put_run<const IDS: bool>(
+        &self,
+        t: &mut TileTarget,
+        idx: std::ops::Range<usize>,
+        key0: f32,
+        dkey: f32,
+        e0: impl Fn(usize) -> i64,
+        di: &[i64; 3],
+    ) {
+        let depth = &mut t.depth[idx.clone()];
+        if !IDS {
+            for (s, d) in depth.iter_mut().enumerate() {
+                let key = key0 + s as f32 * dkey;
+                if key > *d {
+                    *d = key;
+                }
+            }
+            return;
+        }
+        let ids = &mut t.ids[idx.clone()];
+        let bary = &mut t.bary[idx];
+        let u0 = (e0(self.eu) - self.bu) as f32 * self.su;
+        let v0 = (e0(self.ev) - self.bv) as f32 * self.sv;
+        let (du, dv) = (di[self.eu] as f32 * self.su, di[self.ev] as f32 * self.sv);
+        for (s, ((d, id), b)) in depth.iter_mut().zip(ids).zip(bary).enumerate() {
+            let sf = s as f32;
+            let key = key0 + sf * dkey;
+            // (A NaN key fails the test, as it must.)
+            if key > *d {
+                *d = key;
+                *id = self.id;
+                *b = [u0 + sf * du, v0 + sf * dv];
+            }
+        }
+    }
+
     /// The depth test and the writes of one sample (inlined: it runs per covered sample).
     #[inline(always)]
     fn put<const IDS: bool>(&self, t: &mut TileTarget, idx: usize, key: f32, e: &[i64; 3]) {
