@@ -14,7 +14,7 @@ use crate::geometry::{Geometry, CLIPPED};
 use crate::gouraud::vertex_colors;
 use crate::raster::{draw_triangle, TileTarget, NO_BARY};
 use crate::scene_data::{Primitive, SceneData};
-use crate::shading::{resolve, shade_tile, ShadeContext, Visible};
+use crate::shading::{resolve, shade_tile, Rows, ShadeContext, Visible};
 use crate::shadow::ShadowMaps;
 use crate::simd::Level;
 use crate::spec_floor::SpecFloors;
@@ -148,6 +148,30 @@ impl ImageWriter {
     }
 }
 
+/// The rows of one tile's pixels in the output image, for [`shade_tile`] to write directly
+/// (one sample per pixel).
+struct TileRows<'a> {
+    writer: &'a ImageWriter,
+    /// The tile's first column and row, in pixels.
+    x: u32,
+    y: u32,
+}
+
+impl Rows for TileRows<'_> {
+    #[inline(always)]
+    fn row(&mut self, j: usize, width: usize) -> &mut [Vec3] {
+        let start = (self.y as usize + j) * self.writer.width + self.x as usize;
+        assert!(
+            start + width <= self.writer.len && self.x as usize + width <= self.writer.width,
+            "tile row outside the image"
+        );
+        // SAFETY: in bounds (asserted), and only this tile's task touches these pixels during
+        // the frame (tiles are disjoint rectangles, each rendered by one task); the slice lives
+        // no longer than the borrow of `self`, and `shade_tile` holds one row at a time.
+        unsafe { std::slice::from_raw_parts_mut(self.writer.ptr.add(start), width) }
+    }
+}
+
 impl Renderer for Rasterizer {
     fn name(&self) -> &'static str {
         "raster"
@@ -244,11 +268,21 @@ impl Renderer for Rasterizer {
                 keys: &sc.depth[..n],
                 bary: &sc.bary[..n],
             };
-            shade_tile(level, &ctx, rect, &visible, &mut sc.colors[..n]);
-            resolve(grid, rect, &sc.colors[..n], &mut sc.row, &mut |x, y, px| {
-                // SAFETY: tile `t` writes only its own pixels, and each tile runs once.
-                unsafe { writer.write_row(x, y, px) }
-            });
+            if grid.a == 1 && grid.b == 1 {
+                // One sample per pixel: shade straight into the image (nothing to resolve).
+                let mut rows = TileRows {
+                    writer: &writer,
+                    x: rect.x0,
+                    y: rect.y0,
+                };
+                shade_tile(level, &ctx, rect, &visible, &mut rows);
+            } else {
+                shade_tile(level, &ctx, rect, &visible, &mut sc.colors[..n]);
+                resolve(grid, rect, &sc.colors[..n], &mut sc.row, &mut |x, y, px| {
+                    // SAFETY: tile `t` writes only its own pixels, and each tile runs once.
+                    unsafe { writer.write_row(x, y, px) }
+                });
+            }
             progress.advance(1);
         });
         progress.finish();

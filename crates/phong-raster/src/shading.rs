@@ -55,7 +55,7 @@ pub fn shade_tile(
     ctx: &ShadeContext,
     rect: TileRect,
     vis: &Visible,
-    out: &mut [Vec3],
+    out: &mut (impl Rows + ?Sized),
 ) {
     // `Level` is public, so a caller could ask for AVX2 on a CPU without it: check again (the
     // detection is cached, this costs a load per tile).
@@ -75,19 +75,44 @@ pub fn shade_tile(
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn shade_tile_avx2(ctx: &ShadeContext, rect: TileRect, vis: &Visible, out: &mut [Vec3]) {
+unsafe fn shade_tile_avx2(
+    ctx: &ShadeContext,
+    rect: TileRect,
+    vis: &Visible,
+    out: &mut (impl Rows + ?Sized),
+) {
     shade_tile_lanes::<crate::simd::avx2::Avx>(ctx, rect, vis, out)
 }
 
+/// Where a tile's shaded samples go, row by row: a tile-sized buffer (`[Vec3]`, row-major
+/// over the tile, to be resolved) or, with one sample per pixel, the output image itself.
+pub trait Rows {
+    /// Row `j` of the tile, as many colours as the tile is wide.
+    fn row(&mut self, j: usize, width: usize) -> &mut [Vec3];
+}
+
+impl Rows for [Vec3] {
+    #[inline(always)]
+    fn row(&mut self, j: usize, width: usize) -> &mut [Vec3] {
+        &mut self[j * width..(j + 1) * width]
+    }
+}
+
 #[inline(always)]
-fn shade_tile_lanes<V: Lanes>(ctx: &ShadeContext, rect: TileRect, vis: &Visible, out: &mut [Vec3]) {
+fn shade_tile_lanes<V: Lanes>(
+    ctx: &ShadeContext,
+    rect: TileRect,
+    vis: &Visible,
+    out: &mut (impl Rows + ?Sized),
+) {
     let w = rect.width() as usize;
     for j in 0..rect.height() as usize {
+        let out_row = out.row(j, w);
         let mut i = 0;
         while i < w {
             let n = (w - i).min(LANES);
             let base = j * w + i;
-            let row = &mut out[base..base + n];
+            let row = &mut out_row[i..i + n];
             let lane_ids = &vis.ids[base..base + n];
             if lane_ids.iter().all(|&id| id == NO_PRIMITIVE) {
                 row.fill(ctx.background);
