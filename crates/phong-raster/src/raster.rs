@@ -231,18 +231,16 @@ fn draw<const IDS: bool>(
         // Small triangles (most of a dense mesh) cover at most a few samples: test each one
         // directly, and weigh the keys by the edge functions (the barycentric coordinates
         // times the area) only where a sample is covered, skipping the depth-plane set-up.
+        let width = (i1 - i0 + 1) as usize;
         for j in j0..=j1 {
-            let row = (j - r.y0 as i64) as usize * stride;
-            for i in i0..=i1 {
-                let (si, sj) = (i - i0, j - j0);
-                let e: [i64; 3] = std::array::from_fn(|k| e_row[k] + si * di[k] + sj * dj[k]);
-                if (e[0] | e[1] | e[2]) < 0 {
-                    continue;
-                }
+            let start = (j - r.y0 as i64) as usize * stride + (i0 - r.x0 as i64) as usize;
+            let mut e = e_row;
+            win.put_box_row::<IDS>(t, start..start + width, &mut e, &di, |e| {
                 let w: [f32; 3] = std::array::from_fn(|k| (e[k] - biases[k]) as f32);
-                let key = (w[1] * keys[0] + w[2] * keys[1] + w[0] * keys[2]) * inv_area;
-                let idx = row + (i - r.x0 as i64) as usize;
-                win.put::<IDS>(t, idx, key, &e);
+                (w[1] * keys[0] + w[2] * keys[1] + w[0] * keys[2]) * inv_area
+            });
+            for k in 0..3 {
+                e_row[k] += dj[k];
             }
         }
         return;
@@ -312,8 +310,8 @@ impl Winner {
     /// The depth test and the writes of the run of samples `idx` of one row, every one of them
     /// inside the triangle: keys `key0 + s·dkey` for the run's `s`-th sample, the barycentric
     /// pair from the edge functions `e0(k)` at the run's first sample, stepped by `di` in
-    /// `f32` (within a few ulp of [`Winner::put`]'s exact pair). One slice per buffer, so the
-    /// loop has no bounds checks.
+    /// `f32` (within a few ulp of the exact pair [`Winner::put_box_row`] writes). One slice per
+    /// buffer, so the loop has no bounds checks.
     #[inline(always)]
     fn put_run<const IDS: bool>(
         &self,
@@ -351,18 +349,42 @@ impl Winner {
         }
     }
 
-    /// The depth test and the writes of one sample (inlined: it runs per covered sample).
+    /// The samples `idx` of one row of a small triangle's box: those inside it (edge functions
+    /// `e`, stepped by `di` per sample) whose key `key(e)` passes the depth test get the key,
+    /// the id and the barycentric pair `((e_u − b_u)·s_u, (e_v − b_v)·s_v)`, through one slice
+    /// per buffer.
     #[inline(always)]
-    fn put<const IDS: bool>(&self, t: &mut TileTarget, idx: usize, key: f32, e: &[i64; 3]) {
-        // (A NaN key fails the test, as it must.)
-        if key > t.depth[idx] {
-            t.depth[idx] = key;
-            if IDS {
-                t.ids[idx] = self.id;
-                t.bary[idx] = [
-                    (e[self.eu] - self.bu) as f32 * self.su,
-                    (e[self.ev] - self.bv) as f32 * self.sv,
-                ];
+    fn put_box_row<const IDS: bool>(
+        &self,
+        t: &mut TileTarget,
+        idx: std::ops::Range<usize>,
+        e: &mut [i64; 3],
+        di: &[i64; 3],
+        key: impl Fn(&[i64; 3]) -> f32,
+    ) {
+        let depth = &mut t.depth[idx.clone()];
+        let (ids, bary) = if IDS {
+            (&mut t.ids[idx.clone()], &mut t.bary[idx])
+        } else {
+            (&mut [][..], &mut [][..])
+        };
+        for (s, d) in depth.iter_mut().enumerate() {
+            if (e[0] | e[1] | e[2]) >= 0 {
+                let k = key(e);
+                // (A NaN key fails the test, as it must.)
+                if k > *d {
+                    *d = k;
+                    if IDS {
+                        ids[s] = self.id;
+                        bary[s] = [
+                            (e[self.eu] - self.bu) as f32 * self.su,
+                            (e[self.ev] - self.bv) as f32 * self.sv,
+                        ];
+                    }
+                }
+            }
+            for k in 0..3 {
+                e[k] += di[k];
             }
         }
     }
