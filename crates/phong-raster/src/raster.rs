@@ -158,6 +158,20 @@ pub fn draw_triangle(
     }
 }
 
+/// [`draw_triangle`] into a target with ids, always inlined: for the rasterizer's per-tile loop,
+/// which calls it once per binned triangle (a million times a frame for a dense mesh).
+#[inline(always)]
+pub(crate) fn draw_with_ids(
+    v: &[ScreenVertex; 3],
+    id: u32,
+    cull_back: bool,
+    exact: bool,
+    t: &mut TileTarget,
+) {
+    debug_assert!(!t.ids.is_empty());
+    draw::<true>(v, id, cull_back, exact, t)
+}
+
 #[inline(always)]
 fn draw<const IDS: bool>(
     v: &[ScreenVertex; 3],

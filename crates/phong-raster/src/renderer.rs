@@ -12,7 +12,7 @@ use crate::analytic::Analytic;
 use crate::clip::ClipPlanes;
 use crate::geometry::{Geometry, CLIPPED};
 use crate::gouraud::vertex_colors;
-use crate::raster::{draw_triangle, TileTarget, NO_BARY};
+use crate::raster::{draw_with_ids, TileTarget, NO_BARY};
 use crate::scene_data::{Primitive, SceneData};
 use crate::shading::{resolve, shade_tile, Rows, ShadeContext, Visible};
 use crate::shadow::ShadowMaps;
@@ -307,11 +307,11 @@ fn draw_binned(data: &SceneData, geometry: &Geometry, t: usize, target: &mut Til
             if e & CLIPPED != 0 {
                 let piece = &chunk.clipped[(e & !CLIPPED) as usize];
                 let id = data.id_of(Primitive::Triangle(piece.triangle));
-                draw_triangle(&piece.vertices, id, false, false, target);
+                draw_with_ids(&piece.vertices, id, false, false, target);
             } else {
                 let [a, b, c] = data.triangles[e as usize];
                 let v = [verts[a as usize], verts[b as usize], verts[c as usize]];
-                draw_triangle(&v, data.id_of(Primitive::Triangle(e)), false, true, target);
+                draw_with_ids(&v, data.id_of(Primitive::Triangle(e)), false, true, target);
             }
         }
     }
