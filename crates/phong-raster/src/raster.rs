@@ -248,8 +248,7 @@ fn draw<const IDS: bool>(
         let width = (i1 - i0 + 1) as usize;
         for j in j0..=j1 {
             let start = (j - r.y0 as i64) as usize * stride + (i0 - r.x0 as i64) as usize;
-            let mut e = e_row;
-            win.put_box_row::<IDS>(t, start..start + width, &mut e, &di, |e| {
+            win.put_box_row::<IDS>(t, start..start + width, e_row, &di, |e| {
                 let w: [f32; 3] = std::array::from_fn(|k| (e[k] - biases[k]) as f32);
                 (w[1] * keys[0] + w[2] * keys[1] + w[0] * keys[2]) * inv_area
             });
@@ -372,7 +371,7 @@ impl Winner {
         &self,
         t: &mut TileTarget,
         idx: std::ops::Range<usize>,
-        e: &mut [i64; 3],
+        mut e: [i64; 3],
         di: &[i64; 3],
         key: impl Fn(&[i64; 3]) -> f32,
     ) {
@@ -384,7 +383,7 @@ impl Winner {
         };
         for (s, d) in depth.iter_mut().enumerate() {
             if (e[0] | e[1] | e[2]) >= 0 {
-                let k = key(e);
+                let k = key(&e);
                 // (A NaN key fails the test, as it must.)
                 if k > *d {
                     *d = k;

@@ -126,25 +126,37 @@ struct ImageWriter {
 }
 
 // SAFETY: the writer only hands out writes to disjoint pixel ranges (each tile owns its own
-// rectangle of the image), see `write_row`.
+// rectangle of the image), see `row`.
 unsafe impl Sync for ImageWriter {}
 
 impl ImageWriter {
+    /// Row `y`'s `width` pixels from column `x`, to write.
+    ///
+    /// # Safety
+    /// No two threads may write the same pixel during one frame, and no two rows handed out may
+    /// be alive at once over the same pixels; tiles are disjoint rectangles, and each tile is
+    /// rendered by exactly one task.
+    // A shared writer hands out mutable rows: that is its purpose (each task, holding `&self`,
+    // writes its own tile), and the safety contract above is what makes it sound.
+    #[allow(clippy::mut_from_ref)]
+    #[inline(always)]
+    unsafe fn row(&self, x: u32, y: u32, width: usize) -> &mut [Vec3] {
+        let start = y as usize * self.width + x as usize;
+        assert!(
+            start + width <= self.len && x as usize + width <= self.width,
+            "tile row outside the image"
+        );
+        // SAFETY: in bounds (asserted), and disjoint from every other live row (caller).
+        unsafe { std::slice::from_raw_parts_mut(self.ptr.add(start), width) }
+    }
+
     /// Copies `pixels` to row `y` from column `x`.
     ///
     /// # Safety
-    /// No two threads may write the same pixel during one frame; tiles are disjoint rectangles,
-    /// and each tile is rendered by exactly one task.
+    /// As for [`ImageWriter::row`].
     unsafe fn write_row(&self, x: u32, y: u32, pixels: &[Vec3]) {
-        let start = y as usize * self.width + x as usize;
-        assert!(
-            start + pixels.len() <= self.len,
-            "tile row outside the image"
-        );
-        // SAFETY: in bounds (asserted), and disjoint from every other task's writes (caller).
-        unsafe {
-            std::ptr::copy_nonoverlapping(pixels.as_ptr(), self.ptr.add(start), pixels.len());
-        }
+        // SAFETY: the caller's guarantee.
+        unsafe { self.row(x, y, pixels.len()) }.copy_from_slice(pixels);
     }
 }
 
@@ -160,15 +172,10 @@ struct TileRows<'a> {
 impl Rows for TileRows<'_> {
     #[inline(always)]
     fn row(&mut self, j: usize, width: usize) -> &mut [Vec3] {
-        let start = (self.y as usize + j) * self.writer.width + self.x as usize;
-        assert!(
-            start + width <= self.writer.len && self.x as usize + width <= self.writer.width,
-            "tile row outside the image"
-        );
-        // SAFETY: in bounds (asserted), and only this tile's task touches these pixels during
-        // the frame (tiles are disjoint rectangles, each rendered by one task); the slice lives
-        // no longer than the borrow of `self`, and `shade_tile` holds one row at a time.
-        unsafe { std::slice::from_raw_parts_mut(self.writer.ptr.add(start), width) }
+        // SAFETY: only this tile's task touches these pixels during the frame (tiles are
+        // disjoint rectangles, each rendered by one task), and the row lives no longer than the
+        // borrow of `self`: `shade_tile` holds one row at a time.
+        unsafe { self.writer.row(self.x, self.y + j as u32, width) }
     }
 }
 
@@ -252,7 +259,6 @@ impl Renderer for Rasterizer {
             sc.ids.resize(tile_samples, 0);
             // Read only where a triangle wrote them: no clearing needed.
             sc.bary.resize(tile_samples, NO_BARY);
-            sc.colors.resize(tile_samples, Vec3::ZERO);
             let rect = tiles.rect(t);
             let n = (rect.width() * rect.height()) as usize;
             let mut target = TileTarget {
@@ -277,6 +283,7 @@ impl Renderer for Rasterizer {
                 };
                 shade_tile(level, &ctx, rect, &visible, &mut rows);
             } else {
+                sc.colors.resize(tile_samples, Vec3::ZERO);
                 shade_tile(level, &ctx, rect, &visible, &mut sc.colors[..n]);
                 resolve(grid, rect, &sc.colors[..n], &mut sc.row, &mut |x, y, px| {
                     // SAFETY: tile `t` writes only its own pixels, and each tile runs once.

@@ -218,8 +218,8 @@ pub fn shade8_masked<V: Lanes>(
             continue;
         }
         // `n·l` and `l·v`, for point and spot lights from the unnormalized `p → light` vector
-        // times `1/d`: the dot products then run beside the square root and division instead
-        // of after them, off the loop's longest dependency chain.
+        // times `1/d`: the dot products then run beside the reciprocal square root instead of
+        // after it, off the loop's longest dependency chain.
         let (l, factor, n_dot_l, l_dot_v) = match light {
             Light::Ambient(a) => {
                 ambient = ambient.add(V3::splat(a.color));

@@ -69,8 +69,8 @@ fn lights(r: &mut Rng) -> Vec<Light> {
         .collect()
 }
 
-/// The largest difference beyond one rounding step, in units of `NEGLIGIBLE · lights`, between shading with and
-/// without floors, over the random groups; and how many groups differ at all.
+/// The largest difference beyond one rounding step, in units of `NEGLIGIBLE · lights`, between
+/// shading with and without floors, over the random groups; and how many groups differ at all.
 fn worst(model: SpecularModel) -> (f64, usize) {
     let mut r = Rng(7 + model as u64);
     let (mut worst, mut differing) = (0.0f64, 0);

@@ -12,7 +12,7 @@
 //!
 //! Sixteen lanes rather than eight: on AVX2 every operation is issued on two registers, so the
 //! light loop's long dependency chains of one half overlap the other's (measured: spheres with
-//! 8 lights 75.0 → 70.7 ms a frame at 1920×1080). The types and functions named `…8`
+//! 8 lights 74.9 → 70.6 ms a frame at 1920×1080). The types and functions named `…8`
 //! (`shade8`, `Geom8`, `surfaces8`) keep the names they had when a group was eight lanes.
 
 pub mod math;
@@ -117,7 +117,7 @@ pub trait Lanes:
     /// The first and the second members of sixteen pairs, as two vectors (`a[l][0]`, `a[l][1]`).
     fn load_pairs(a: &[[f32; 2]; LANES]) -> (Self, Self);
     /// Writes lane `l` of `x`, `y`, `z` to `out[3l]`, `out[3l + 1]`, `out[3l + 2]`: sixteen
-    /// interleaved triples (colours in the layout of `[Vec3; 8]`).
+    /// interleaved triples (colours in the layout of `[Vec3; LANES]`).
     fn store_xyz(x: Self, y: Self, z: Self, out: &mut [f32; 3 * LANES]);
 }
 
