@@ -8,12 +8,14 @@
 //!
 //! Where the scalar code skips a light for a point (`att·spot ≤ 0`, a back face, `n·l ≤ 0`),
 //! this code adds a masked 0 instead, and skips the light only when no lane needs it. `pow` is
-//! [`crate::simd::math::pow0`]; `1/d`, the attenuation's reciprocal and Blinn's `1/|l + v|` come
+//! [`crate::simd::math::pow0`], or repeated squaring ([`crate::simd::math::powi`]) where the
+//! exponent is whole and the same in every lane; the light loop's dot products are fused
+//! ([`crate::simd::V3::dot_fused`]); `1/d`, the attenuation's reciprocal and Blinn's `1/|l + v|` come
 //! from [`Lanes::rsqrt`] and [`Lanes::recip`] (about 2⁻²² relative on AVX2, exact on the
 //! portable lanes). The differences from the scalar function are those and `f32` rounding
 //! (fused multiply-adds, sums regrouped), bounded by `tests/simd_shade.rs`.
 
-use crate::simd::math::pow0;
+use crate::simd::math::{pow0, pow_whole_or, powi, whole, whole_exponent};
 use crate::simd::portable::Portable;
 use crate::simd::{LaneMask, Lanes, Level, LANES, V3};
 use phong_model::{Attenuation, Light, SpecularModel, TermMask};
@@ -210,6 +212,13 @@ pub fn shade8_masked<V: Lanes>(
     let front = !(back & !g.two_sided);
     let has_spec = !(m.ks.x.eq(zero) & m.ks.y.eq(zero) & m.ks.z.eq(zero));
     let any_spec = has_spec.any();
+    // A group on one material with a whole shininess (most scenes' materials) raises to it by
+    // repeated squaring: a few multiplies instead of a logarithm and an exponential.
+    let whole_alpha = if any_spec {
+        whole_exponent(m.alpha)
+    } else {
+        None
+    };
     let mut ambient = black;
     let mut diffuse = black;
     let mut specular = black;
@@ -220,41 +229,51 @@ pub fn shade8_masked<V: Lanes>(
         // `n·l` and `l·v`, for point and spot lights from the unnormalized `p → light` vector
         // times `1/d`: the dot products then run beside the reciprocal square root instead of
         // after it, off the loop's longest dependency chain.
-        let (l, factor, n_dot_l, l_dot_v) = match light {
+        //
+        // The light direction is `l = to · inv` (`inv = 1/d`; 1 for a directional light),
+        // formed where it is used: local illumination with Phong's `r·v` never needs it.
+        let (to, inv, factor, n_dot_l, l_dot_v) = match light {
             Light::Ambient(a) => {
                 ambient = ambient.add(V3::splat(a.color));
                 continue;
             }
             Light::Directional(d) => {
                 let l = V3::splat(-d.direction);
-                (l, V::splat(1.0), n.dot(l), l.dot(v))
+                (
+                    l,
+                    V::splat(1.0),
+                    V::splat(1.0),
+                    n.dot_fused(l),
+                    l.dot_fused(v),
+                )
             }
             Light::Point(pt) => {
                 let to = V3::splat(pt.position).sub(p);
-                let (inv_d, f) = distance_terms(&pt.attenuation, to.dot(to));
-                let (ndt, tdv) = (n.dot(to), to.dot(v));
-                (to.scale(inv_d), f, ndt * inv_d, tdv * inv_d)
+                let (inv_d, f) = distance_terms(&pt.attenuation, to.dot_fused(to));
+                let (ndt, tdv) = (n.dot_fused(to), to.dot_fused(v));
+                (to, inv_d, f, ndt * inv_d, tdv * inv_d)
             }
             Light::Spot(s) => {
                 let to = V3::splat(s.position).sub(p);
-                let (inv_d, f) = distance_terms(&s.attenuation, to.dot(to));
-                let (ndt, tdv) = (n.dot(to), to.dot(v));
-                let l = to.scale(inv_d);
-                let cos_gamma = -l.dot(V3::splat(s.direction));
+                let (inv_d, f) = distance_terms(&s.attenuation, to.dot_fused(to));
+                let (ndt, tdv) = (n.dot_fused(to), to.dot_fused(v));
+                let cos_gamma = -to.scale(inv_d).dot_fused(V3::splat(s.direction));
                 let inside = !cos_gamma.lt(V::splat(s.cone.cos_cutoff));
                 if !inside.any() {
                     continue;
                 }
-                let mut spot = if s.cone.exponent == 0.0 {
-                    V::splat(1.0)
-                } else {
-                    pow0(cos_gamma.max(zero), V::splat(s.cone.exponent))
+                let e = s.cone.exponent;
+                let mut spot = match whole(e) {
+                    Some(0) => V::splat(1.0),
+                    Some(k) => powi(cos_gamma.max(zero), k),
+                    None => pow0(cos_gamma.max(zero), V::splat(e)),
                 };
                 if let Some(cos_inner) = s.cone.cos_inner {
                     spot = spot * smoothstep8(s.cone.cos_cutoff, cos_inner, cos_gamma);
                 }
                 (
-                    l,
+                    to,
+                    inv_d,
                     V::select(inside, spot * f, zero),
                     ndt * inv_d,
                     tdv * inv_d,
@@ -275,7 +294,7 @@ pub fn shade8_masked<V: Lanes>(
         if !lit.any() {
             continue;
         }
-        let vis = visible.visible(j, &n, &l, lit);
+        let vis = visible.visible(j, &n, &to.scale(inv), lit);
         let lit = lit & vis.gt(zero);
         if !lit.any() {
             continue;
@@ -290,8 +309,8 @@ pub fn shade8_masked<V: Lanes>(
                     two_ndl.mul_add(n_dot_v, -l_dot_v)
                 }
                 SpecularModel::Blinn => {
-                    let h = l.add(v);
-                    (n_dot_l + n_dot_v) * h.dot(h).rsqrt()
+                    let h = to.scale(inv).add(v);
+                    (n_dot_l + n_dot_v) * h.dot_fused(h).rsqrt()
                 }
             };
             let spec_lanes = lit & has_spec & cos.gt(zero);
@@ -305,7 +324,7 @@ pub fn shade8_masked<V: Lanes>(
                 None => spec_lanes,
             };
             if worth.any() {
-                let s = pow0(cos.max(zero), m.alpha);
+                let s = pow_whole_or(cos.max(zero), m.alpha, whole_alpha);
                 let sw = V::select(spec_lanes, fv * s, zero);
                 specular = V3::splat(ls).mul_add_scalar(sw, specular);
             }

@@ -1,9 +1,12 @@
 //! The SIMD twin of `shade` against the normative scalar `phong_model::shade` on random inputs:
 //! every light type (with attenuation, ranges, per-light ambient, spot cutoff, soft edge and
 //! exponent), Phong and Blinn, one- and two-sided points, shininess from 0 to 512. A seeded
-//! loop of 20 000 groups of eight points; each channel must agree within a relative error of
+//! loop of 20 000 groups of sixteen points; each channel must agree within a relative error of
 //! 1e-4 (relative to the larger of the value and 1e-3, since near 0 a relative bound means
-//! nothing). Both lane implementations are checked (AVX2+FMA where this CPU has it).
+//! nothing). Both lane implementations are checked (AVX2+FMA where this CPU has it), and both
+//! ways of raising to a power: groups whose lanes differ in shininess (`exp2(α·log2 x)`) and
+//! groups of one whole shininess from 0 to 300 (repeated squaring up to 256), as a group on
+//! one material has; spot exponents are whole in a third of the spots.
 
 use phong_model::light::SpotCone;
 use phong_model::{
@@ -20,7 +23,7 @@ use common::rng::Rng;
 const MAX_RELATIVE: f32 = 1e-4;
 /// Below this, differences are measured against it instead of the value.
 const FLOOR: f32 = 1e-3;
-/// Groups of eight points per check.
+/// Groups of sixteen points per check.
 const GROUPS: usize = 20_000;
 
 /// The test's own draws on top of the shared generator.
@@ -71,8 +74,11 @@ fn random_lights(r: &mut Rng) -> Vec<Light> {
                 if r.next() < 0.5 {
                     cone.cos_inner = Some((cone.cos_cutoff.acos() * r.range(0.3, 0.9)).cos());
                 }
-                if r.next() < 0.5 {
+                let e = r.next();
+                if e < 0.3 {
                     cone.exponent = r.range(0.0, 20.0);
+                } else if e < 0.6 {
+                    cone.exponent = (r.range(0.0, 20.0)).floor();
                 }
                 let position = r.point();
                 // Aim roughly at the origin so that the cone covers some points.
@@ -93,9 +99,11 @@ fn random_lights(r: &mut Rng) -> Vec<Light> {
     lights
 }
 
-fn random_points(r: &mut Rng) -> (Points8, Vec<(SurfacePoint, ShadingMaterial)>) {
+/// Random points; with `whole`, every lane has one whole shininess from 0 to 300.
+fn random_points(r: &mut Rng, whole: bool) -> (Points8, Vec<(SurfacePoint, ShadingMaterial)>) {
     let mut pts = Points8::default();
     let mut scalar = Vec::new();
+    let shared = r.range(0.0, 301.0).floor().min(300.0);
     for lane in 0..LANES {
         let p = Vec3::new(r.range(-2.0, 2.0), r.range(-2.0, 2.0), r.range(-2.0, 2.0));
         let point = SurfacePoint {
@@ -105,6 +113,7 @@ fn random_points(r: &mut Rng) -> (Points8, Vec<(SurfacePoint, ShadingMaterial)>)
             two_sided: r.next() < 0.7,
         };
         let shininess = match lane % 4 {
+            _ if whole => shared,
             0 => 0.0,
             1 => r.range(0.0, 2.0),
             2 => r.range(1.0, 128.0),
@@ -141,13 +150,14 @@ fn random_points(r: &mut Rng) -> (Points8, Vec<(SurfacePoint, ShadingMaterial)>)
     (pts, scalar)
 }
 
-/// The largest relative error of `level`'s lanes against scalar `shade` over the random cases.
+/// The largest relative error of `level`'s lanes against scalar `shade` over the random cases
+/// (every other group of one whole shininess).
 fn worst_error(level: Level, model: SpecularModel, seed: u64) -> f32 {
     let mut r = Rng(seed);
     let mut worst = 0.0f32;
-    for _ in 0..GROUPS {
+    for group in 0..GROUPS {
         let lights = random_lights(&mut r);
-        let (pts, scalar) = random_points(&mut r);
+        let (pts, scalar) = random_points(&mut r, group % 2 == 1);
         let got = shade_points_at(level, &pts, &lights, model);
         for (lane, (point, m)) in scalar.iter().enumerate() {
             let want = shade(point, m, &lights, model, &mut |_, _| true);

@@ -1,11 +1,12 @@
 //! The highlight floors of `phong_raster::spec_floor` change a result by at most
-//! `NEGLIGIBLE` per light, plus one rounding step of the result: a group of points of one
-//! material (the only case the rasterizer uses floors for) under random point, spot and
+//! `NEGLIGIBLE` per light, plus one rounding step of the result per light: a group of points
+//! of one material (the only case the rasterizer uses floors for) under random point, spot and
 //! directional lights, bright ones included, shaded with and without the floors, for shininess
-//! from 1 to 512. (The rounding step: a dropped term, however small, changes the partial sum it
-//! would have joined, and a later, larger term added to the two partial sums can round to
-//! neighbouring floats. Seen once in 20,000 groups: a 3.7·10⁻¹¹ term, a one-step difference of
-//! 0.154.)
+//! from 1 to 512. (The rounding steps: a dropped term, however small, changes the partial sum
+//! it would have joined, and each later, larger term added to the two partial sums can round
+//! to neighbouring floats — half a step of the result each, in each sum, the terms being
+//! positive. Seen: a 3.7·10⁻¹¹ term and a one-step difference of 0.154; a two-step difference
+//! of 0.0461.)
 
 use glam::Vec3;
 use phong_model::light::SpotCone;
@@ -69,8 +70,9 @@ fn lights(r: &mut Rng) -> Vec<Light> {
         .collect()
 }
 
-/// The largest difference beyond one rounding step, in units of `NEGLIGIBLE · lights`, between
-/// shading with and without floors, over the random groups; and how many groups differ at all.
+/// The largest difference beyond one rounding step per light, in units of
+/// `NEGLIGIBLE · lights`, between shading with and without floors, over the random groups; and
+/// how many groups differ at all.
 fn worst(model: SpecularModel) -> (f64, usize) {
     let mut r = Rng(7 + model as u64);
     let (mut worst, mut differing) = (0.0f64, 0);
@@ -117,9 +119,9 @@ fn worst(model: SpecularModel) -> (f64, usize) {
             for (a, b) in e[c].to_array().iter().zip(f[c].to_array()) {
                 let d = (*a as f64 - b as f64).abs();
                 differing += (d > 0.0) as usize;
-                // One rounding step of the result: the gap from `a` to the next float away from 0.
+                // A rounding step of the result: the gap from `a` to the next float away from 0.
                 let step = (f32::from_bits(a.abs().to_bits() + 1) - a.abs()) as f64;
-                let excess = (d - step).max(0.0);
+                let excess = (d - step * lights.len() as f64).max(0.0);
                 worst = worst.max(excess / (NEGLIGIBLE as f64 * lights.len() as f64));
             }
         }

@@ -6,7 +6,7 @@
 //! The polynomials are Cephes' (`logf.c`, `exp2f.c`, S. L. Moshier), minimax fits on the
 //! reduced ranges below; `tests` checks them against `f64` over the whole range the shader uses.
 
-use super::Lanes;
+use super::{LaneMask, Lanes};
 
 /// `√2`: mantissas above it are halved so the reduced argument lies in `[√½ − 1, √2 − 1]`.
 const SQRT_2: f32 = std::f32::consts::SQRT_2;
@@ -121,6 +121,61 @@ pub fn pow0<V: Lanes>(x: V, y: V) -> V {
     V::select(y.eq(zero), one, r)
 }
 
+/// The largest exponent [`powi`] is used for: its error grows with the exponent (below
+/// `n·2⁻²⁴` relative; 256 keeps it under `1.6·10⁻⁵`).
+pub const POWI_MAX: u32 = 256;
+
+/// `x^n` for `x ≥ 0` and a whole `n ≥ 1`, by repeated squaring: `⌊log₂ n⌋` squarings and one
+/// multiply per further set bit of `n` (8 multiplies for `n = 128`, where [`pow0`]'s `log2` and
+/// `exp2` take about fifty operations). The relative error is below `n·2⁻²⁴` (each product
+/// rounds once and the rounding of a factor is raised to its power), subnormal results
+/// included; [`pow0`] is within a few ulp.
+#[inline(always)]
+pub fn powi<V: Lanes>(x: V, n: u32) -> V {
+    debug_assert!(n >= 1);
+    let mut base = x;
+    let mut e = n;
+    while e & 1 == 0 {
+        base = base * base;
+        e >>= 1;
+    }
+    let mut acc = base;
+    e >>= 1;
+    while e != 0 {
+        base = base * base;
+        if e & 1 != 0 {
+            acc = acc * base;
+        }
+        e >>= 1;
+    }
+    acc
+}
+
+/// The whole exponent `n` in `0..=POWI_MAX` that every lane of `y` holds, if they all hold the
+/// same one: a group of samples on one material with the integer shininess most scenes give.
+#[inline(always)]
+pub fn whole_exponent<V: Lanes>(y: V) -> Option<u32> {
+    let y0 = y.to_array()[0];
+    whole(y0).filter(|_| !(!y.eq(V::splat(y0))).any())
+}
+
+/// `y` as a whole exponent in `0..=POWI_MAX`, if it is one.
+#[inline(always)]
+pub fn whole(y: f32) -> Option<u32> {
+    (y >= 0.0 && y <= POWI_MAX as f32 && y.fract() == 0.0).then_some(y as u32)
+}
+
+/// `x^y` for `x ≥ 0` as [`pow0`] defines it, where `whole` is [`whole_exponent`] of `y`:
+/// [`powi`] for whole exponents (`x⁰ = 1`, `0⁰` included), [`pow0`] otherwise.
+#[inline(always)]
+pub fn pow_whole_or<V: Lanes>(x: V, y: V, whole: Option<u32>) -> V {
+    match whole {
+        Some(0) => V::splat(1.0),
+        Some(n) => powi(x, n),
+        None => pow0(x, y),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,5 +249,56 @@ mod tests {
         assert_eq!(r, 1.0);
         let r = pow0(Portable::splat(1.0), Portable::splat(64.0)).0[0];
         assert_eq!(r, 1.0);
+    }
+
+    /// `powi` against `f64::powf` for every exponent it is used for, cosines in (0, 1] and a
+    /// few above 1: within `n·2⁻²⁴` relative wherever the result is normal; `0ⁿ = 0`.
+    #[test]
+    fn powi_accuracy() {
+        for n in 1..=POWI_MAX {
+            let mut x = 1e-3f32;
+            while x <= 1.01 {
+                let want = (x as f64).powi(n as i32);
+                let got = powi(Portable::splat(x), n).0[0];
+                if want >= f32::MIN_POSITIVE as f64 && want < f32::MAX as f64 {
+                    let bound = n as f64 * f32::EPSILON as f64 / 2.0;
+                    assert!(rel(got, want) <= bound, "{x}^{n} = {got}, want {want}");
+                }
+                x *= 1.013;
+            }
+            assert_eq!(powi(Portable::splat(0.0), n).0[0], 0.0);
+        }
+    }
+
+    /// `whole_exponent` finds a shared whole exponent and nothing else, and `pow_whole_or`
+    /// keeps `pow0`'s rules and values.
+    #[test]
+    fn whole_exponents() {
+        assert_eq!(whole_exponent(Portable::splat(32.0)), Some(32));
+        assert_eq!(whole_exponent(Portable::splat(0.0)), Some(0));
+        assert_eq!(
+            whole_exponent(Portable::splat(POWI_MAX as f32)),
+            Some(POWI_MAX)
+        );
+        assert_eq!(whole_exponent(Portable::splat(POWI_MAX as f32 + 1.0)), None);
+        assert_eq!(whole_exponent(Portable::splat(7.5)), None);
+        assert_eq!(whole_exponent(Portable::splat(f32::NAN)), None);
+        let mixed = Portable::from_fn(|l| if l == 5 { 16.0 } else { 32.0 });
+        assert_eq!(whole_exponent(mixed), None);
+        for (x, y) in [
+            (0.0f32, 0.0f32),
+            (0.0, 3.0),
+            (0.37, 0.0),
+            (0.8, 12.0),
+            (0.5, 7.5),
+        ] {
+            let (xv, yv) = (Portable::splat(x), Portable::splat(y));
+            let got = pow_whole_or(xv, yv, whole_exponent(yv)).0[0];
+            let want = pow0(xv, yv).0[0];
+            assert!(
+                (got - want).abs() <= 1e-6 * want.abs(),
+                "{x}^{y}: {got} vs {want}"
+            );
+        }
     }
 }

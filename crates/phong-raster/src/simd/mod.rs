@@ -159,6 +159,14 @@ impl<V: Lanes> V3<V> {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
+    /// The dot product as one multiply and two fused multiply-adds, `z·z' + (y·y' + x·x')`:
+    /// three operations where [`V3::dot`] takes five, rounded differently in the last bits
+    /// (the light loop's dot products, which have no scalar twin to match bit for bit).
+    #[inline(always)]
+    pub fn dot_fused(self, o: Self) -> V {
+        self.z.mul_add(o.z, self.y.mul_add(o.y, self.x * o.x))
+    }
+
     /// `self · s + acc` per component (fused where the lanes fuse).
     #[inline(always)]
     pub fn mul_add_scalar(self, s: V, acc: Self) -> Self {
