@@ -10,6 +10,7 @@ use crate::clip::ClipPlanes;
 use crate::closed::Component;
 use crate::raster::{footprint, ScreenVertex, OUT_NEAR};
 use crate::scene_data::SceneData;
+use crate::simd::Level;
 use crate::tiles::TileGrid;
 use crate::view::View;
 use rayon::prelude::*;
@@ -66,6 +67,10 @@ impl Geometry {
         self.chunks.resize_with(n_chunks, Chunk::default);
         let n_tiles = tiles.count();
         let vertices = &self.vertices;
+        // Eight triangles at a time where the CPU has AVX2 and the tiles are powers of two.
+        let simd = (Level::detect() == Level::Avx2)
+            .then(|| tiles.shifts())
+            .flatten();
         self.chunks
             .par_iter_mut()
             .enumerate()
@@ -75,6 +80,30 @@ impl Geometry {
                 chunk.clipped.clear();
                 let start = c * TRIANGLES_PER_CHUNK;
                 let end = (start + TRIANGLES_PER_CHUNK).min(data.triangles.len());
+                let mut start = start;
+                #[cfg(target_arch = "x86_64")]
+                if let Some(shifts) = simd {
+                    while start + 8 <= end {
+                        let tris = data.triangles[start..start + 8].try_into().unwrap();
+                        // SAFETY: `simd` is set only where AVX2 was detected.
+                        let b = unsafe {
+                            crate::bin8::bins8(tris, vertices, tiles.grid_w, tiles.grid_h, shifts)
+                        };
+                        push8(
+                            data,
+                            view,
+                            planes,
+                            tiles,
+                            vertices,
+                            cull_component,
+                            start as u32,
+                            &b,
+                            chunk,
+                        );
+                        start += 8;
+                    }
+                }
+                let _ = simd;
                 for t in start..end {
                     bin_triangle(
                         data,
@@ -173,6 +202,54 @@ fn bin_triangle(
             });
         }
     });
+}
+
+/// Bins the eight triangles from `first` whose footprints are `b` ([`crate::bin8`]): those
+/// with a vertex outside the scalar way ([`bin_triangle`]), the others straight into their
+/// tiles, in the order [`push`] would.
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn push8(
+    data: &SceneData,
+    view: &View,
+    planes: &ClipPlanes,
+    tiles: &TileGrid,
+    vertices: &[ScreenVertex],
+    cull_component: &[bool],
+    first: u32,
+    b: &crate::bin8::Bins8,
+    chunk: &mut Chunk,
+) {
+    for k in 0..8 {
+        let t = first + k as u32;
+        if b.outside >> k & 1 != 0 {
+            bin_triangle(
+                data,
+                view,
+                planes,
+                tiles,
+                vertices,
+                cull_component,
+                t,
+                chunk,
+            );
+            continue;
+        }
+        if b.covers >> k & 1 == 0 {
+            continue;
+        }
+        let cull_back = cull_component[data.triangle_components[t as usize] as usize];
+        if cull_back && b.front >> k & 1 == 0 {
+            continue;
+        }
+        for ty in b.ty0[k]..=b.ty1[k] {
+            let row = ty as usize * tiles.tiles_x as usize;
+            for tx in b.tx0[k]..=b.tx1[k] {
+                chunk.bins[row + tx as usize].push(t);
+            }
+        }
+    }
 }
 
 /// Adds `entry` to the bins of the tiles the triangle's bounding box touches; false if it was

@@ -52,6 +52,8 @@
 
 pub mod aa;
 pub mod analytic;
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod bin8;
 pub mod clip;
 pub mod closed;
 pub mod geometry;

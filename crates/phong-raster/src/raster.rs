@@ -23,8 +23,10 @@ const SMALL_BOX: i64 = 6;
 const ROUND_OFFSET: f64 = (1u64 << 40) as f64;
 
 /// A vertex in the sample grid: position snapped to 1/256 sample, inverse view depth, and
-/// clip outcodes.
+/// clip outcodes. `repr(C)`: the binning pass loads a vertex as one 16-byte vector
+/// ([`crate::bin8`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct ScreenVertex {
     /// Column, in 1/256 samples (meaningful only without [`OUT_GUARD`]).
     pub x: i32,

@@ -91,6 +91,11 @@ impl TileGrid {
         }
     }
 
+    /// `log2` of the tile width and height where both are powers of two.
+    pub fn shifts(&self) -> Option<(u32, u32)> {
+        self.shift_w.zip(self.shift_h)
+    }
+
     /// The tile holding sample column `i` (clamped to the grid).
     #[inline]
     pub fn tile_x(&self, i: i32) -> u32 {
