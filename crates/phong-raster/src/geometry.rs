@@ -87,7 +87,13 @@ impl Geometry {
                         let tris = data.triangles[start..start + 8].try_into().unwrap();
                         // SAFETY: `simd` is set only where AVX2 was detected.
                         let b = unsafe {
-                            crate::bin8::bins8(tris, vertices, tiles.grid_w, tiles.grid_h, shifts)
+                            crate::geometry8::bins8(
+                                tris,
+                                vertices,
+                                tiles.grid_w,
+                                tiles.grid_h,
+                                shifts,
+                            )
                         };
                         push8(
                             data,
@@ -121,13 +127,25 @@ impl Geometry {
 
     fn transform(&mut self, data: &SceneData, view: &View, planes: &ClipPlanes) {
         let m = view.clip_from_world;
+        let simd = Level::detect() == Level::Avx2;
         self.vertices
             .resize(data.positions.len(), ScreenVertex::default());
         self.vertices
             .par_chunks_mut(VERTICES_PER_TASK)
             .zip(data.positions.par_chunks(VERTICES_PER_TASK))
             .for_each(|(out, pos)| {
-                for (o, p) in out.iter_mut().zip(pos) {
+                let mut done = 0;
+                #[cfg(target_arch = "x86_64")]
+                if simd {
+                    for (o, p) in out.chunks_exact_mut(8).zip(pos.chunks_exact(8)) {
+                        let (o, p) = (o.try_into().unwrap(), p.try_into().unwrap());
+                        // SAFETY: AVX2 was detected.
+                        unsafe { crate::geometry8::transform8(&m, planes, p, o) };
+                    }
+                    done = pos.len() / 8 * 8;
+                }
+                let _ = simd;
+                for (o, p) in out[done..].iter_mut().zip(&pos[done..]) {
                     let c = m * p.extend(1.0);
                     let inv_w = 1.0 / c.w;
                     let outside = planes.outcode(c);
@@ -204,7 +222,7 @@ fn bin_triangle(
     });
 }
 
-/// Bins the eight triangles from `first` whose footprints are `b` ([`crate::bin8`]): those
+/// Bins the eight triangles from `first` whose footprints are `b` ([`crate::geometry8`]): those
 /// with a vertex outside the scalar way ([`bin_triangle`]), the others straight into their
 /// tiles, in the order [`push`] would.
 #[cfg(target_arch = "x86_64")]
@@ -218,7 +236,7 @@ fn push8(
     vertices: &[ScreenVertex],
     cull_component: &[bool],
     first: u32,
-    b: &crate::bin8::Bins8,
+    b: &crate::geometry8::Bins8,
     chunk: &mut Chunk,
 ) {
     for k in 0..8 {

@@ -52,11 +52,11 @@
 
 pub mod aa;
 pub mod analytic;
-#[cfg(target_arch = "x86_64")]
-pub(crate) mod bin8;
 pub mod clip;
 pub mod closed;
 pub mod geometry;
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod geometry8;
 pub mod gouraud;
 pub mod raster;
 pub mod renderer;
