@@ -194,6 +194,92 @@ unsafe fn mask64(m: __m256i) -> u32 {
     unsafe { _mm256_movemask_pd(_mm256_castsi256_pd(m)) as u32 }
 }
 
+/// The triangles that certainly cover no sample although their bounding boxes hold some: a
+/// mesh of triangles about a sample in size has many (a third of the dense bench mesh's),
+/// and not binning them spares the visibility pass their set-up. Only triangles less than
+/// 64 samples across (so that their edge functions fit `i32`) whose boxes hold at most 2×2
+/// samples are tested, at each of those samples, with every edge function of the triangle's
+/// orientation `≥ 0` as inside — the fill rule's strict test on some edges ignored, so a
+/// sample the rasterizer would count is never missed (a triangle kept here and covering
+/// nothing is drawn as before, to no effect).
+#[target_feature(enable = "avx2")]
+#[inline]
+fn misses_samples(
+    xs: [__m256i; 3],
+    ys: [__m256i; 3],
+    (min_x, max_x): (__m256i, __m256i),
+    (min_y, max_y): (__m256i, __m256i),
+    [i0, i1, j0, j1]: [__m256i; 4],
+) -> u8 {
+    let s = _mm256_set1_epi32;
+    let limit = s(1 << 14);
+    let small = _mm256_and_si256(
+        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_x, min_x)),
+        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_y, min_y)),
+    );
+    let (wide, tall) = (_mm256_sub_epi32(i1, i0), _mm256_sub_epi32(j1, j0));
+    let tested = _mm256_and_si256(
+        small,
+        _mm256_and_si256(
+            _mm256_cmpgt_epi32(s(2), wide),
+            _mm256_cmpgt_epi32(s(2), tall),
+        ),
+    );
+    if _mm256_testz_si256(tested, tested) != 0 {
+        return 0;
+    }
+    // The orientation: all ones where the signed area is negative (exact in i32 here).
+    let area = _mm256_sub_epi32(
+        _mm256_mullo_epi32(
+            _mm256_sub_epi32(xs[1], xs[0]),
+            _mm256_sub_epi32(ys[2], ys[0]),
+        ),
+        _mm256_mullo_epi32(
+            _mm256_sub_epi32(ys[1], ys[0]),
+            _mm256_sub_epi32(xs[2], xs[0]),
+        ),
+    );
+    let flip = _mm256_srai_epi32::<31>(area);
+    // The first sample centre of the box, and the other three's presence.
+    let one = 1 << SUBPIXEL_BITS;
+    let cx = _mm256_add_epi32(_mm256_slli_epi32::<8>(i0), s(one / 2));
+    let cy = _mm256_add_epi32(_mm256_slli_epi32::<8>(j0), s(one / 2));
+    let has_right = _mm256_cmpgt_epi32(wide, _mm256_setzero_si256());
+    let has_below = _mm256_cmpgt_epi32(tall, _mm256_setzero_si256());
+    // Per sample, the OR of the three oriented edge functions: negative where one is.
+    let mut or = [_mm256_setzero_si256(); 4];
+    for k in 0..3 {
+        let (a, b) = (k, (k + 1) % 3);
+        let dx = _mm256_sub_epi32(xs[b], xs[a]);
+        let dy = _mm256_sub_epi32(ys[b], ys[a]);
+        let e00 = _mm256_sub_epi32(
+            _mm256_mullo_epi32(dx, _mm256_sub_epi32(cy, ys[a])),
+            _mm256_mullo_epi32(dy, _mm256_sub_epi32(cx, xs[a])),
+        );
+        // One sample right: −dy·ONE; one down: +dx·ONE.
+        let e10 = _mm256_sub_epi32(e00, _mm256_slli_epi32::<8>(dy));
+        let e01 = _mm256_add_epi32(e00, _mm256_slli_epi32::<8>(dx));
+        let e11 = _mm256_sub_epi32(e01, _mm256_slli_epi32::<8>(dy));
+        for (o, e) in or.iter_mut().zip([e00, e10, e01, e11]) {
+            // Negated where the area is: (e ^ flip) − flip.
+            let e = _mm256_sub_epi32(_mm256_xor_si256(e, flip), flip);
+            *o = _mm256_or_si256(*o, e);
+        }
+    }
+    let none = s(-1);
+    // A sample outside the box counts as outside (sign bit set).
+    let or10 = _mm256_or_si256(or[1], _mm256_andnot_si256(has_right, none));
+    let or01 = _mm256_or_si256(or[2], _mm256_andnot_si256(has_below, none));
+    let or11 = _mm256_or_si256(
+        or[3],
+        _mm256_andnot_si256(_mm256_and_si256(has_right, has_below), none),
+    );
+    // Every sample has a negative edge: AND of the ORs is negative.
+    let all_out = _mm256_and_si256(_mm256_and_si256(or[0], or10), _mm256_and_si256(or01, or11));
+    let misses = _mm256_and_si256(tested, _mm256_srai_epi32::<31>(all_out));
+    _mm256_movemask_ps(_mm256_castsi256_ps(misses)) as u8
+}
+
 /// Four bits of the even triangles (0, 2, 4, 6) and four of the odd ones, interleaved into
 /// eight.
 fn interleave(even: u32, odd: u32) -> u8 {
@@ -264,6 +350,13 @@ pub(crate) fn bins8(
     let j1 = last(max3(y0, y1, y2), h);
     let empty = _mm256_or_si256(_mm256_cmpgt_epi32(i0, i1), _mm256_cmpgt_epi32(j0, j1));
     let empty = _mm256_movemask_ps(_mm256_castsi256_ps(empty)) as u8;
+    let misses = misses_samples(
+        [x0, x1, x2],
+        [y0, y1, y2],
+        (min3(x0, x1, x2), max3(x0, x1, x2)),
+        (min3(y0, y1, y2), max3(y0, y1, y2)),
+        [i0, i1, j0, j1],
+    );
     // Where the box holds samples they lie in the grid, so the tiles need no clamping.
     let tile = |v, s: u32| _mm256_srlv_epi32(v, _mm256_set1_epi32(s as i32));
     let store = |v| {
@@ -274,7 +367,7 @@ pub(crate) fn bins8(
     };
     Bins8 {
         outside: outside as u8,
-        covers: !(flat | empty),
+        covers: !(flat | empty | misses),
         front,
         tx0: store(tile(i0, shift_w)),
         tx1: store(tile(i1, shift_w)),
@@ -384,6 +477,27 @@ mod tests {
         assert!(inside > 100_000, "{inside} vertices inside");
     }
 
+    /// The samples the rasterizer covers of a triangle with footprint `f` (drawn into a target
+    /// over its bounding box).
+    fn covered_samples(v: &[ScreenVertex; 3], f: crate::raster::Footprint) -> usize {
+        let rect = crate::tiles::TileRect {
+            x0: f.i0 as u32,
+            y0: f.j0 as u32,
+            x1: f.i1 as u32 + 1,
+            y1: f.j1 as u32 + 1,
+        };
+        let n = (rect.width() * rect.height()) as usize;
+        let (mut depth, mut ids, mut bary) = (vec![0.0; n], vec![0; n], vec![[0.0; 2]; n]);
+        let mut target = crate::raster::TileTarget {
+            rect,
+            depth: &mut depth,
+            ids: &mut ids,
+            bary: &mut bary,
+        };
+        crate::raster::draw_triangle(v, 1, false, true, &mut target);
+        depth.iter().filter(|&&d| d != 0.0).count()
+    }
+
     /// Random triangles — tiny ones, slivers, degenerate ones, huge ones reaching the guard
     /// band, some off the grid, some with vertices outside — give the scalar footprint and
     /// tiles, bit for bit.
@@ -395,42 +509,53 @@ mod tests {
         let grid = TileGrid::new(1920, 1080, crate::aa::SampleGrid::new(1));
         let shifts = grid.shifts().unwrap();
         let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+        // Clusters of three vertices around a centre, from a fraction of a sample across to
+        // the whole guard band.
         let mut vertices = Vec::new();
-        for _ in 0..30_000 {
-            let size: i64 = match r.next() % 4 {
-                0 => 600,
-                1 => 4000,
-                2 => 200_000,
+        for _ in 0..10_000 {
+            let size: i64 = match r.next() % 7 {
+                0 => 100,
+                1 => 300,
+                2 => 600,
+                3 => 1500,
+                4 => 4000,
+                5 => 200_000,
                 _ => 1 << 27,
             };
             let cx = r.range(-50_000, 1920 * 256 + 50_000) as i64;
             let cy = r.range(-50_000, 1080 * 256 + 50_000) as i64;
-            let clamp = |v: i64| v.clamp(-(1 << 27), 1 << 27) as i32;
-            let outside = match r.next() % 20 {
-                0 => OUT_NEAR,
-                1 => OUT_GUARD,
-                _ => 0,
-            };
-            vertices.push(ScreenVertex {
-                x: clamp(cx + r.range(-size, size + 1) as i64),
-                y: clamp(cy + r.range(-size, size + 1) as i64),
-                key: 1.0,
-                outside,
-            });
+            // A third of the clusters on a half-sample lattice: edges through sample centres,
+            // where the fill rule decides.
+            let snap = if r.next().is_multiple_of(3) { !127 } else { !0 };
+            for _ in 0..3 {
+                let clamp = |v: i64| (v.clamp(-(1 << 27), 1 << 27) & snap) as i32;
+                let outside = match r.next() % 60 {
+                    0 => OUT_NEAR,
+                    1 => OUT_GUARD,
+                    _ => 0,
+                };
+                vertices.push(ScreenVertex {
+                    x: clamp(cx + r.range(-size, size + 1) as i64),
+                    y: clamp(cy + r.range(-size, size + 1) as i64),
+                    key: 1.0,
+                    outside,
+                });
+            }
         }
         let n = vertices.len() as u64;
-        let mut cases = 0;
+        let (mut cases, mut misses) = (0, 0);
         for round in 0..20_000 {
             let tris: [[u32; 3]; 8] = std::array::from_fn(|k| {
-                let a = (r.next() % n) as u32;
-                // Neighbours (small triangles), repeats (no area) and random far vertices.
-                let pick = |r: &mut Rng| match r.next() % 8 {
+                // A cluster's three vertices (in either order), a repeat (no area) or a
+                // random far vertex.
+                let a = (r.next() % (n / 3) * 3) as u32;
+                let mut pick = |j: u32| match r.next() % 16 {
                     0 => a,
-                    1..=5 => ((a as u64 + 1 + r.next() % 3) % n) as u32,
-                    _ => (r.next() % n) as u32,
+                    1 => (r.next() % n) as u32,
+                    _ => a + j,
                 };
-                let (b, c) = (pick(&mut r), pick(&mut r));
-                if round % 3 == 0 && k % 2 == 0 {
+                let (b, c) = (pick(1), pick(2));
+                if (round + k) % 2 == 0 {
                     [a, c, b]
                 } else {
                     [a, b, c]
@@ -446,6 +571,16 @@ mod tests {
                     continue;
                 }
                 let want = footprint(&v, grid.grid_w, grid.grid_h);
+                if let (Some(f), 0) = (want, got.covers >> k & 1) {
+                    // Dropped as covering no sample: drawing it must change nothing.
+                    misses += 1;
+                    assert_eq!(
+                        covered_samples(&v, f),
+                        0,
+                        "dropped a covering triangle {v:?}"
+                    );
+                    continue;
+                }
                 assert_eq!(got.covers >> k & 1 == 1, want.is_some(), "covers, {v:?}");
                 if let Some(f) = want {
                     cases += 1;
@@ -464,5 +599,9 @@ mod tests {
         }
         // Enough of every kind: the generator is not degenerate.
         assert!(cases > 20_000, "{cases} covering triangles");
+        assert!(
+            misses > 1_000,
+            "{misses} triangles dropped as covering nothing"
+        );
     }
 }
