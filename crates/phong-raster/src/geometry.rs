@@ -239,9 +239,19 @@ fn push8(
     b: &crate::geometry8::Bins8,
     chunk: &mut Chunk,
 ) {
+    // Consecutive triangles of a mesh mostly land in one tile: their entries are gathered
+    // and appended to its bin at once (one length update instead of a chain of pushes, each
+    // waiting for the last one's), flushed before any other bin is written so every bin
+    // stays in triangle order.
+    let mut run = Run {
+        tile: 0,
+        entries: [0; 8],
+        len: 0,
+    };
     for k in 0..8 {
         let t = first + k as u32;
         if b.outside >> k & 1 != 0 {
+            run.flush(&mut chunk.bins);
             bin_triangle(
                 data,
                 view,
@@ -261,15 +271,59 @@ fn push8(
         if cull_back && b.front >> k & 1 == 0 {
             continue;
         }
-        for ty in b.ty0[k]..=b.ty1[k] {
+        let (tx0, tx1, ty0, ty1) = (b.tx0[k], b.tx1[k], b.ty0[k], b.ty1[k]);
+        if tx0 == tx1 && ty0 == ty1 {
+            let tile = ty0 as usize * tiles.tiles_x as usize + tx0 as usize;
+            if tile != run.tile {
+                run.flush(&mut chunk.bins);
+                run.tile = tile;
+            }
+            run.entries[run.len] = t;
+            run.len += 1;
+            continue;
+        }
+        run.flush(&mut chunk.bins);
+        for ty in ty0..=ty1 {
             let row = ty as usize * tiles.tiles_x as usize;
-            for tx in b.tx0[k]..=b.tx1[k] {
+            for tx in tx0..=tx1 {
                 chunk.bins[row + tx as usize].push(t);
             }
         }
     }
+    run.flush(&mut chunk.bins);
 }
 
+/// Entries for one tile's bin, not yet appended.
+#[cfg(target_arch = "x86_64")]
+struct Run {
+    tile: usize,
+    entries: [u32; 8],
+    len: usize,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Run {
+    /// Appends the entries to their tile's bin and empties the run.
+    #[inline(always)]
+    fn flush(&mut self, bins: &mut [Vec<u32>]) {
+        if self.len == 0 {
+            return;
+        }
+        let bin = &mut bins[self.tile];
+        bin.reserve(8);
+        let len = bin.len();
+        // SAFETY: eight more entries' room was reserved; all eight are written, and the length
+        // grows only by the `self.len ≤ 8` that are the run's.
+        unsafe {
+            bin.as_mut_ptr()
+                .add(len)
+                .cast::<[u32; 8]>()
+                .write_unaligned(self.entries);
+            bin.set_len(len + self.len);
+        }
+        self.len = 0;
+    }
+}
 /// Adds `entry` to the bins of the tiles the triangle's bounding box touches; false if it was
 /// culled or covers no sample.
 #[inline]
