@@ -62,11 +62,17 @@ impl Geometry {
             let outside = eye.cmplt(c.lo).any() || eye.cmpgt(c.hi).any();
             c.closed && outside && min_depth(c, view) > view.znear
         }));
-        let cull_component = &self.cull_component;
         let n_chunks = data.triangles.len().div_ceil(TRIANGLES_PER_CHUNK);
         self.chunks.resize_with(n_chunks, Chunk::default);
         let n_tiles = tiles.count();
-        let vertices = &self.vertices;
+        let binner = Binner {
+            data,
+            view,
+            planes,
+            tiles,
+            vertices: &self.vertices,
+            cull_component: &self.cull_component,
+        };
         // Eight triangles at a time where the CPU has AVX2 and the tiles are powers of two.
         let simd = (Level::detect() == Level::Avx2)
             .then(|| tiles.shifts())
@@ -78,9 +84,8 @@ impl Geometry {
                 chunk.bins.resize_with(n_tiles, Vec::new);
                 chunk.bins.iter_mut().for_each(Vec::clear);
                 chunk.clipped.clear();
-                let start = c * TRIANGLES_PER_CHUNK;
+                let mut start = c * TRIANGLES_PER_CHUNK;
                 let end = (start + TRIANGLES_PER_CHUNK).min(data.triangles.len());
-                let mut start = start;
                 #[cfg(target_arch = "x86_64")]
                 if let Some(shifts) = simd {
                     while start + 8 <= end {
@@ -89,38 +94,19 @@ impl Geometry {
                         let b = unsafe {
                             crate::geometry8::bins8(
                                 tris,
-                                vertices,
+                                binner.vertices,
                                 tiles.grid_w,
                                 tiles.grid_h,
                                 shifts,
                             )
                         };
-                        push8(
-                            data,
-                            view,
-                            planes,
-                            tiles,
-                            vertices,
-                            cull_component,
-                            start as u32,
-                            &b,
-                            chunk,
-                        );
+                        binner.push8(start as u32, &b, chunk);
                         start += 8;
                     }
                 }
                 let _ = simd;
                 for t in start..end {
-                    bin_triangle(
-                        data,
-                        view,
-                        planes,
-                        tiles,
-                        vertices,
-                        cull_component,
-                        t as u32,
-                        chunk,
-                    );
+                    binner.bin_triangle(t as u32, chunk);
                 }
             });
     }
@@ -176,121 +162,103 @@ fn min_depth(c: &Component, view: &View) -> f32 {
         .fold(f32::INFINITY, f32::min)
 }
 
-/// Culls, clips and bins triangle `t` into `chunk`.
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn bin_triangle(
-    data: &SceneData,
-    view: &View,
-    planes: &ClipPlanes,
-    tiles: &TileGrid,
-    vertices: &[ScreenVertex],
-    cull_component: &[bool],
-    t: u32,
-    chunk: &mut Chunk,
-) {
-    let [a, b, c] = data.triangles[t as usize];
-    let v = [
-        vertices[a as usize],
-        vertices[b as usize],
-        vertices[c as usize],
-    ];
-    // Only back faces that can never show are culled (a closed mesh seen from outside): a
-    // one-sided back face is drawn, and the shader gives it emission and ambient only, as
-    // MODEL.md and the tracer have it.
-    let cull_back = cull_component[data.triangle_components[t as usize] as usize];
-    let outside = v[0].outside | v[1].outside | v[2].outside;
-    if outside == 0 {
-        push(tiles, &v, t, cull_back, &mut chunk.bins);
-        return;
-    }
-    if v[0].outside & v[1].outside & v[2].outside & OUT_NEAR != 0 {
-        return;
-    }
-    let m = view.clip_from_world;
-    let p = &data.positions;
-    let clip = [a, b, c].map(|i| m * p[i as usize].extend(1.0));
-    let Chunk { bins, clipped } = chunk;
-    planes.clip(clip, &mut |piece| {
-        let entry = CLIPPED | clipped.len() as u32;
-        if push(tiles, &piece, entry, cull_back, bins) {
-            clipped.push(ClippedTriangle {
-                vertices: piece,
-                triangle: t,
-            });
-        }
-    });
+/// What binning reads: the scene, the view, the screen vertices and the per-component culling.
+struct Binner<'a> {
+    data: &'a SceneData,
+    view: &'a View,
+    planes: &'a ClipPlanes,
+    tiles: &'a TileGrid,
+    vertices: &'a [ScreenVertex],
+    cull_component: &'a [bool],
 }
 
-/// Bins the eight triangles from `first` whose footprints are `b` ([`crate::geometry8`]): those
-/// with a vertex outside the scalar way ([`bin_triangle`]), the others straight into their
-/// tiles, in the order [`push`] would.
-#[cfg(target_arch = "x86_64")]
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn push8(
-    data: &SceneData,
-    view: &View,
-    planes: &ClipPlanes,
-    tiles: &TileGrid,
-    vertices: &[ScreenVertex],
-    cull_component: &[bool],
-    first: u32,
-    b: &crate::geometry8::Bins8,
-    chunk: &mut Chunk,
-) {
-    // Consecutive triangles of a mesh mostly land in one tile: their entries are gathered
-    // and appended to its bin at once (one length update instead of a chain of pushes, each
-    // waiting for the last one's), flushed before any other bin is written so every bin
-    // stays in triangle order.
-    let mut run = Run {
-        tile: 0,
-        entries: [0; 8],
-        len: 0,
-    };
-    for k in 0..8 {
-        let t = first + k as u32;
-        if b.outside >> k & 1 != 0 {
-            run.flush(&mut chunk.bins);
-            bin_triangle(
-                data,
-                view,
-                planes,
-                tiles,
-                vertices,
-                cull_component,
-                t,
-                chunk,
-            );
-            continue;
+impl Binner<'_> {
+    /// Culls, clips and bins triangle `t` into `chunk`.
+    #[inline]
+    fn bin_triangle(&self, t: u32, chunk: &mut Chunk) {
+        let [a, b, c] = self.data.triangles[t as usize];
+        let v = [
+            self.vertices[a as usize],
+            self.vertices[b as usize],
+            self.vertices[c as usize],
+        ];
+        // Only back faces that can never show are culled (a closed mesh seen from outside): a
+        // one-sided back face is drawn, and the shader gives it emission and ambient only, as
+        // MODEL.md and the tracer have it.
+        let cull_back = self.cull_component[self.data.triangle_components[t as usize] as usize];
+        let outside = v[0].outside | v[1].outside | v[2].outside;
+        if outside == 0 {
+            push(self.tiles, &v, t, cull_back, &mut chunk.bins);
+            return;
         }
-        if b.covers >> k & 1 == 0 {
-            continue;
+        if v[0].outside & v[1].outside & v[2].outside & OUT_NEAR != 0 {
+            return;
         }
-        let cull_back = cull_component[data.triangle_components[t as usize] as usize];
-        if cull_back && b.front >> k & 1 == 0 {
-            continue;
-        }
-        let (tx0, tx1, ty0, ty1) = (b.tx0[k], b.tx1[k], b.ty0[k], b.ty1[k]);
-        if tx0 == tx1 && ty0 == ty1 {
-            let tile = ty0 as usize * tiles.tiles_x as usize + tx0 as usize;
-            if tile != run.tile {
-                run.flush(&mut chunk.bins);
-                run.tile = tile;
+        let m = self.view.clip_from_world;
+        let p = &self.data.positions;
+        let clip = [a, b, c].map(|i| m * p[i as usize].extend(1.0));
+        let Chunk { bins, clipped } = chunk;
+        self.planes.clip(clip, &mut |piece| {
+            let entry = CLIPPED | clipped.len() as u32;
+            if push(self.tiles, &piece, entry, cull_back, bins) {
+                clipped.push(ClippedTriangle {
+                    vertices: piece,
+                    triangle: t,
+                });
             }
-            run.entries[run.len] = t;
-            run.len += 1;
-            continue;
+        });
+    }
+
+    /// Bins the eight triangles from `first` whose footprints are `b` ([`crate::geometry8`]):
+    /// those with a vertex outside the scalar way ([`Self::bin_triangle`]), the others straight
+    /// into their tiles, in the order [`push`] would.
+    #[cfg(target_arch = "x86_64")]
+    #[inline]
+    fn push8(&self, first: u32, b: &crate::geometry8::Bins8, chunk: &mut Chunk) {
+        // Consecutive triangles of a mesh mostly land in one tile: their entries are gathered
+        // and appended to its bin at once (one length update instead of a chain of pushes, each
+        // waiting for the last one's), flushed before any other bin is written so every bin
+        // stays in triangle order.
+        let mut run = Run {
+            tile: 0,
+            entries: [0; 8],
+            len: 0,
+        };
+        for k in 0..8 {
+            let t = first + k as u32;
+            if b.outside >> k & 1 != 0 {
+                run.flush(&mut chunk.bins);
+                self.bin_triangle(t, chunk);
+                continue;
+            }
+            if b.covers >> k & 1 == 0 {
+                continue;
+            }
+            let cull_back = self.cull_component[self.data.triangle_components[t as usize] as usize];
+            if cull_back && b.front >> k & 1 == 0 {
+                continue;
+            }
+            let (tx0, tx1, ty0, ty1) = (b.tx0[k], b.tx1[k], b.ty0[k], b.ty1[k]);
+            if tx0 == tx1 && ty0 == ty1 {
+                let tile = ty0 as usize * self.tiles.tiles_x as usize + tx0 as usize;
+                if tile != run.tile {
+                    run.flush(&mut chunk.bins);
+                    run.tile = tile;
+                }
+                run.entries[run.len] = t;
+                run.len += 1;
+                continue;
+            }
+            run.flush(&mut chunk.bins);
+            for ty in ty0..=ty1 {
+                let row = ty as usize * self.tiles.tiles_x as usize;
+                for tx in tx0..=tx1 {
+                    chunk.bins[row + tx as usize].push(t);
+                }
+            }
         }
         run.flush(&mut chunk.bins);
-        for ty in ty0..=ty1 {
-            let row = ty as usize * tiles.tiles_x as usize;
-            for tx in tx0..=tx1 {
-                chunk.bins[row + tx as usize].push(t);
-            }
-        }
     }
-    run.flush(&mut chunk.bins);
 }
 
 /// Entries for one tile's bin, not yet appended.

@@ -382,7 +382,8 @@ mod tests {
     use crate::raster::footprint;
     use crate::tiles::TileGrid;
 
-    /// A small deterministic generator (xorshift).
+    /// A small deterministic generator (xorshift; the integration tests' `common::rng` is not
+    /// reachable from a unit test, and these need integers).
     struct Rng(u64);
     impl Rng {
         fn next(&mut self) -> u64 {
