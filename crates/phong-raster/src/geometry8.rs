@@ -7,7 +7,9 @@
 //! - [`bins8`]: which of eight triangles have a vertex outside (to be clipped the scalar way),
 //!   which have area and a sample in their bounding box, which face the eye, and the tiles
 //!   their boxes touch — the integers of [`crate::raster::footprint`] and
-//!   [`TileGrid::tile_x`](crate::tiles::TileGrid::tile_x), in `i32` and `i64` lanes.
+//!   [`TileGrid::tile_x`](crate::tiles::TileGrid::tile_x), in `i32` and `i64` lanes — and,
+//!   beyond the scalar test, which small ones certainly cover no sample ([`misses_samples`];
+//!   `tests` draws each of those to check it).
 //!
 //! A dense mesh transforms half a million vertices and bins a million triangles a frame, most
 //! of them a sample or two across: the scalar versions were most of the geometry stage.
@@ -152,7 +154,6 @@ pub(crate) struct Bins8 {
 /// The x, y and outcode lanes of corner `j` of the eight triangles: each vertex is one
 /// 16-byte load (`x, y, key, outside`), the eight are transposed in registers.
 ///
-///
 /// # Safety
 /// AVX2 must be available (it is inlined into [`bins8`]).
 #[inline(always)]
@@ -185,7 +186,6 @@ unsafe fn corner(tris: &[[u32; 3]; 8], vertices: &[ScreenVertex], j: usize) -> [
 
 /// The low bit of each 64-bit lane of `m` (all ones or all zeros), as four bits.
 ///
-///
 /// # Safety
 /// AVX2 must be available (it is inlined into [`bins8`]).
 #[inline(always)]
@@ -195,7 +195,7 @@ unsafe fn mask64(m: __m256i) -> u32 {
 }
 
 /// The triangles that certainly cover no sample although their bounding boxes hold some: a
-/// mesh of triangles about a sample in size has many (a third of the dense bench mesh's),
+/// mesh of triangles about a sample in size has many (a fifth of the dense bench mesh's),
 /// and not binning them spares the visibility pass their set-up. Only triangles less than
 /// 64 samples across (so that their edge functions fit `i32`) whose boxes hold at most 2×2
 /// samples are tested, at each of those samples, with every edge function of the triangle's

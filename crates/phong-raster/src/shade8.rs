@@ -10,10 +10,10 @@
 //! this code adds a masked 0 instead, and skips the light only when no lane needs it. `pow` is
 //! [`crate::simd::math::pow0`], or repeated squaring ([`crate::simd::math::powi`]) where the
 //! exponent is whole and the same in every lane; the light loop's dot products are fused
-//! ([`crate::simd::V3::dot_fused`]); `1/d`, the attenuation's reciprocal and Blinn's `1/|l + v|` come
-//! from [`Lanes::rsqrt`] and [`Lanes::recip`] (about 2⁻²² relative on AVX2, exact on the
-//! portable lanes). The differences from the scalar function are those and `f32` rounding
-//! (fused multiply-adds, sums regrouped), bounded by `tests/simd_shade.rs`.
+//! ([`crate::simd::V3::dot_fused`]); `1/d`, the attenuation's reciprocal and Blinn's
+//! `1/|l + v|` come from [`Lanes::rsqrt`] and [`Lanes::recip`] (about 2⁻²² relative on AVX2,
+//! exact on the portable lanes). The differences from the scalar function are those and `f32`
+//! rounding (fused multiply-adds, sums regrouped), bounded by `tests/simd_shade.rs`.
 
 use crate::simd::math::{pow0, pow_whole_or, powi, whole, whole_exponent};
 use crate::simd::portable::Portable;
