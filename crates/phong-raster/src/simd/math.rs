@@ -126,7 +126,7 @@ pub fn pow0<V: Lanes>(x: V, y: V) -> V {
 pub const POWI_MAX: u32 = 256;
 
 /// `x^n` for `x ≥ 0` and a whole `n ≥ 1`, by repeated squaring: `⌊log₂ n⌋` squarings and one
-/// multiply per further set bit of `n` (8 multiplies for `n = 128`, where [`pow0`]'s `log2` and
+/// multiply per further set bit of `n` (7 multiplies for `n = 128`, where [`pow0`]'s `log2` and
 /// `exp2` take about fifty operations). The relative error is below `n·2⁻²⁴` (each product
 /// rounds once and the rounding of a factor is raised to its power), subnormal results
 /// included; [`pow0`] is within a few ulp.
