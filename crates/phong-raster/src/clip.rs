@@ -29,9 +29,7 @@ impl ClipPlanes {
     pub fn planes(&self) -> &[Vec4; PLANES] {
         &self.planes
     }
-}
 
-impl ClipPlanes {
     /// The near plane `w ≥ znear` and the guard band around a `grid_w × grid_h` sample grid.
     pub fn new(znear: f32, grid_w: u32, grid_h: u32) -> ClipPlanes {
         let g = GUARD_BAND;
@@ -49,7 +47,6 @@ impl ClipPlanes {
     /// Outcodes of a clip-space point (what [`ScreenVertex::outside`] holds). NaN counts as out.
     #[inline]
     pub fn outcode(&self, c: Vec4) -> u32 {
-        debug_assert_eq!(PLANES, 5);
         let mut code = 0;
         if outside(self.planes[0].dot(c)) {
             code |= OUT_NEAR;

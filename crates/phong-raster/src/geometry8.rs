@@ -15,15 +15,12 @@
 //! of them a sample or two across: the scalar versions were most of the geometry stage.
 
 use crate::clip::ClipPlanes;
-use crate::raster::{ScreenVertex, OUT_GUARD, OUT_NEAR, SUBPIXEL_BITS};
+use crate::raster::{ScreenVertex, OUT_GUARD, OUT_NEAR, ROUND_OFFSET, SUBPIXEL_BITS};
 use glam::{Mat4, Vec3};
 use std::arch::x86_64::*;
 
 // The sample shifts below are written for 8 subpixel bits.
 const _: () = assert!(SUBPIXEL_BITS == 8);
-
-/// `2^40`, the offset of [`ScreenVertex::new`]'s rounding.
-const ROUND_OFFSET: f64 = (1u64 << 40) as f64;
 
 /// Eight screen vertices from eight world positions: `out[k]` is what the scalar transform of
 /// the geometry stage makes of `pos[k]` (clip position `m · (p, 1)`, outcodes against
@@ -74,10 +71,9 @@ pub(crate) fn transform8(
     };
     let pl = planes.planes();
     let near = outside(pl[0]);
-    let guard = _mm256_or_ps(
-        _mm256_or_ps(outside(pl[1]), outside(pl[2])),
-        _mm256_or_ps(outside(pl[3]), outside(pl[4])),
-    );
+    let guard = pl[1..]
+        .iter()
+        .fold(_mm256_setzero_ps(), |g, p| _mm256_or_ps(g, outside(*p)));
     let code = _mm256_or_si256(
         _mm256_and_si256(
             _mm256_castps_si256(near),

@@ -20,7 +20,7 @@ const HALF: i64 = ONE / 2;
 const SMALL_BOX: i64 = 6;
 /// Offset that makes every guard-band coordinate positive before rounding, so that a plain
 /// truncating conversion rounds to nearest (`f64::round` is a library call on baseline x86).
-const ROUND_OFFSET: f64 = (1u64 << 40) as f64;
+pub(crate) const ROUND_OFFSET: f64 = (1u64 << 40) as f64;
 
 /// A vertex in the sample grid: position snapped to 1/256 sample, inverse view depth, and
 /// clip outcodes. `repr(C)`: the binning pass loads a vertex as one 16-byte vector
