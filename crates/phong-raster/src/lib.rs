@@ -59,6 +59,8 @@ pub mod geometry;
 pub(crate) mod geometry8;
 pub mod gouraud;
 pub mod raster;
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod raster8;
 pub mod renderer;
 pub mod scene_data;
 pub mod shade8;

@@ -17,7 +17,7 @@ const ONE: i64 = 1 << SUBPIXEL_BITS;
 /// Half a sample in fixed point: sample centres sit at `i·ONE + HALF`.
 const HALF: i64 = ONE / 2;
 /// Bounding boxes of at most this many samples take the small-triangle path.
-const SMALL_BOX: i64 = 6;
+pub(crate) const SMALL_BOX: i64 = 6;
 /// Offset that makes every guard-band coordinate positive before rounding, so that a plain
 /// truncating conversion rounds to nearest (`f64::round` is a library call on baseline x86).
 pub(crate) const ROUND_OFFSET: f64 = (1u64 << 40) as f64;

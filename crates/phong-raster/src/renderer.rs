@@ -268,7 +268,7 @@ impl Renderer for Rasterizer {
                 bary: &mut sc.bary[..n],
             };
             analytic.draw(&view, t, &mut target);
-            draw_binned(&self.data, geometry, t, &mut target);
+            draw_binned(level, &self.data, geometry, t, &mut target);
             let visible = Visible {
                 ids: &sc.ids[..n],
                 keys: &sc.depth[..n],
@@ -306,20 +306,75 @@ impl Renderer for Rasterizer {
     }
 }
 
-/// Draws tile `t`'s binned triangles, chunk by chunk, in scene order.
-fn draw_binned(data: &SceneData, geometry: &Geometry, t: usize, target: &mut TileTarget) {
+/// Draws tile `t`'s binned triangles, chunk by chunk, in scene order (on AVX2 the unclipped
+/// ones eight at a time, [`crate::raster8`]).
+fn draw_binned(
+    level: Level,
+    data: &SceneData,
+    geometry: &Geometry,
+    t: usize,
+    target: &mut TileTarget,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if level == Level::Avx2 {
+        // SAFETY: `Level::Avx2` is only detected where the CPU has AVX2 (and the rasterizer's
+        // level is the detected one).
+        unsafe { draw_binned_avx2(data, geometry, t, target) };
+        return;
+    }
+    let _ = level;
     let verts = &geometry.vertices;
     for chunk in &geometry.chunks {
         for &e in &chunk.bins[t] {
             if e & CLIPPED != 0 {
-                let piece = &chunk.clipped[(e & !CLIPPED) as usize];
-                let id = data.id_of(Primitive::Triangle(piece.triangle));
-                draw_with_ids(&piece.vertices, id, false, false, target);
+                draw_clipped(data, chunk, e, target);
             } else {
                 let [a, b, c] = data.triangles[e as usize];
                 let v = [verts[a as usize], verts[b as usize], verts[c as usize]];
                 draw_with_ids(&v, data.id_of(Primitive::Triangle(e)), false, true, target);
             }
         }
+    }
+}
+
+/// Draws binned entry `e`, a clipped piece of `chunk`.
+#[inline(always)]
+fn draw_clipped(data: &SceneData, chunk: &crate::geometry::Chunk, e: u32, target: &mut TileTarget) {
+    let piece = &chunk.clipped[(e & !CLIPPED) as usize];
+    let id = data.id_of(Primitive::Triangle(piece.triangle));
+    draw_with_ids(&piece.vertices, id, false, false, target);
+}
+
+/// [`draw_binned`] on AVX2: runs of unclipped triangles go to [`crate::raster8::draw8`] eight
+/// at a time, in order; a clipped piece ends the run.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn draw_binned_avx2(data: &SceneData, geometry: &Geometry, t: usize, target: &mut TileTarget) {
+    let verts = &geometry.vertices;
+    let mut tris = [[0u32; 3]; 8];
+    let mut ids = [0u32; 8];
+    let mut n = 0;
+    for chunk in &geometry.chunks {
+        for &e in &chunk.bins[t] {
+            if e & CLIPPED != 0 {
+                if n > 0 {
+                    crate::raster8::draw8(&tris, &ids, n, verts, target);
+                    n = 0;
+                }
+                draw_clipped(data, chunk, e, target);
+                continue;
+            }
+            tris[n] = data.triangles[e as usize];
+            ids[n] = data.id_of(Primitive::Triangle(e));
+            n += 1;
+            if n == 8 {
+                crate::raster8::draw8(&tris, &ids, n, verts, target);
+                n = 0;
+            }
+        }
+    }
+    if n > 0 {
+        // The lanes past `n` hold earlier triangles' indices: valid, and not drawn.
+        crate::raster8::draw8(&tris, &ids, n, verts, target);
     }
 }
