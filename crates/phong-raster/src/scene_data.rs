@@ -54,13 +54,31 @@ pub const MODE_GOURAUD: u32 = 2;
 
 /// What the shading pass reads of one triangle, in one place (one cache line at most, where
 /// the index, position and normal arrays would be five scattered loads).
+/// `repr(C)`, ten 32-bit words: the shading pass loads sixteen records as lanes
+/// ([`crate::simd::Lanes::transpose10`], through [`TriShade::words`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct TriShade {
     /// Vertex normals 0, 1, 2; for a flat triangle `normals[0]` is its face normal
     /// `(p1 − p0) × (p2 − p0)` (unnormalized, the formula the per-sample code used).
     pub normals: [Vec3; 3],
     /// [`SceneData::triangle_info`] of the triangle.
     pub info: u32,
+}
+
+// SAFETY: `repr(C)` of nine `f32` (three `repr(C)` `Vec3`s) and a `u32`: 40 bytes, no padding
+// (asserted), every bit pattern valid.
+unsafe impl bytemuck::Zeroable for TriShade {}
+// SAFETY: as above.
+unsafe impl bytemuck::Pod for TriShade {}
+const _: () = assert!(std::mem::size_of::<TriShade>() == 40);
+
+impl TriShade {
+    /// The record as its ten words: the normals' nine coordinates' bits, then `info`.
+    #[inline(always)]
+    pub fn words(&self) -> &[u32; 10] {
+        bytemuck::cast_ref(self)
+    }
 }
 
 /// A vertex of a Gouraud mesh lit with one material: one colour per frame.

@@ -260,6 +260,32 @@ impl Lanes for Avx {
         unsafe { both!(Avx, scale_pow2_8, self, n) }
     }
     #[inline(always)]
+    fn transpose10(rows: &[&[u32; 10]; LANES]) -> [Self; 10] {
+        // SAFETY: see the module documentation; each row is ten readable words.
+        unsafe {
+            let lo = transpose10_8(rows[..HALF].try_into().expect("eight rows"));
+            let hi = transpose10_8(rows[HALF..].try_into().expect("eight rows"));
+            std::array::from_fn(|k| Avx(lo[k], hi[k]))
+        }
+    }
+    #[inline(always)]
+    fn bits_eq(self, mask: u32, value: u32) -> Self::Mask {
+        // SAFETY: see the module documentation.
+        unsafe {
+            let (m, v) = (
+                _mm256_set1_epi32(mask as i32),
+                _mm256_set1_epi32(value as i32),
+            );
+            let eq = |x: __m256| {
+                _mm256_castsi256_ps(_mm256_cmpeq_epi32(
+                    _mm256_and_si256(_mm256_castps_si256(x), m),
+                    v,
+                ))
+            };
+            AvxMask(eq(self.0), eq(self.1))
+        }
+    }
+    #[inline(always)]
     fn load_pairs(a: &[[f32; 2]; LANES]) -> (Self, Self) {
         // SAFETY: see the module documentation; `a` is 32 contiguous floats, read unaligned.
         unsafe {
@@ -345,6 +371,57 @@ unsafe fn scale_pow2_8(x: __m256, n: __m256) -> __m256 {
 
 /// Eight `(x, y)` pairs at `p` (16 floats) as the vectors of their `x` and their `y`.
 ///
+/// Ten words of eight records as eight lanes each: words 0–7 of every record in one load, an
+/// 8×8 transpose, and words 8 and 9 from one 8-byte load per record.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[inline(always)]
+unsafe fn transpose10_8(rows: &[&[u32; 10]; HALF]) -> [__m256; 10] {
+    // SAFETY: the caller guarantees AVX2; every load reads within one ten-word row.
+    unsafe {
+        let r: [__m256; HALF] = std::array::from_fn(|l| _mm256_loadu_ps(rows[l].as_ptr().cast()));
+        // Pairs of rows interleaved, then quadruples, then the 128-bit halves exchanged.
+        let t0 = _mm256_unpacklo_ps(r[0], r[1]);
+        let t1 = _mm256_unpackhi_ps(r[0], r[1]);
+        let t2 = _mm256_unpacklo_ps(r[2], r[3]);
+        let t3 = _mm256_unpackhi_ps(r[2], r[3]);
+        let t4 = _mm256_unpacklo_ps(r[4], r[5]);
+        let t5 = _mm256_unpackhi_ps(r[4], r[5]);
+        let t6 = _mm256_unpacklo_ps(r[6], r[7]);
+        let t7 = _mm256_unpackhi_ps(r[6], r[7]);
+        let u0 = _mm256_shuffle_ps::<0b01_00_01_00>(t0, t2);
+        let u1 = _mm256_shuffle_ps::<0b11_10_11_10>(t0, t2);
+        let u2 = _mm256_shuffle_ps::<0b01_00_01_00>(t1, t3);
+        let u3 = _mm256_shuffle_ps::<0b11_10_11_10>(t1, t3);
+        let u4 = _mm256_shuffle_ps::<0b01_00_01_00>(t4, t6);
+        let u5 = _mm256_shuffle_ps::<0b11_10_11_10>(t4, t6);
+        let u6 = _mm256_shuffle_ps::<0b01_00_01_00>(t5, t7);
+        let u7 = _mm256_shuffle_ps::<0b11_10_11_10>(t5, t7);
+        // Words 8 and 9: [w8 w9] of rows l and l + 4 in one register's two halves.
+        let pair = |l: usize| {
+            let p = |l: usize| _mm_castsi128_ps(_mm_loadl_epi64(rows[l].as_ptr().add(8).cast()));
+            _mm256_set_m128(p(l + 4), p(l))
+        };
+        let (q0, q1, q2, q3) = (pair(0), pair(1), pair(2), pair(3));
+        // [w8 of 0 1 | 4 5, w9 of 0 1 | 4 5] …, then words 8 and 9 of 0 1 2 3 | 4 5 6 7.
+        let a = _mm256_unpacklo_ps(q0, q1);
+        let b = _mm256_unpacklo_ps(q2, q3);
+        [
+            _mm256_permute2f128_ps::<0x20>(u0, u4),
+            _mm256_permute2f128_ps::<0x20>(u1, u5),
+            _mm256_permute2f128_ps::<0x20>(u2, u6),
+            _mm256_permute2f128_ps::<0x20>(u3, u7),
+            _mm256_permute2f128_ps::<0x31>(u0, u4),
+            _mm256_permute2f128_ps::<0x31>(u1, u5),
+            _mm256_permute2f128_ps::<0x31>(u2, u6),
+            _mm256_permute2f128_ps::<0x31>(u3, u7),
+            _mm256_shuffle_ps::<0b01_00_01_00>(a, b),
+            _mm256_shuffle_ps::<0b11_10_11_10>(a, b),
+        ]
+    }
+}
+
 /// # Safety
 /// The CPU must support AVX2 and `p` must be readable for 16 floats.
 #[inline(always)]

@@ -119,6 +119,12 @@ pub trait Lanes:
     /// Writes lane `l` of `x`, `y`, `z` to `out[3l]`, `out[3l + 1]`, `out[3l + 2]`: sixteen
     /// interleaved triples (colours in the layout of `[Vec3; LANES]`).
     fn store_xyz(x: Self, y: Self, z: Self, out: &mut [f32; 3 * LANES]);
+    /// Sixteen records of ten 32-bit words as lanes: `out[k]` holds word `k` of `rows[l]` in
+    /// lane `l`, its bits unchanged (a transpose: on AVX2 one wide load per record and
+    /// shuffles, not 160 loads and inserts).
+    fn transpose10(rows: &[&[u32; 10]; LANES]) -> [Self; 10];
+    /// Lanes whose bits (`self` read as `u32` patterns) ANDed with `mask` equal `value`.
+    fn bits_eq(self, mask: u32, value: u32) -> Self::Mask;
 }
 
 /// A 3-vector of lanes (structure of arrays).
@@ -312,5 +318,67 @@ mod tests {
             &mut want,
         );
         assert_eq!(out, want);
+    }
+
+    /// Sixteen ten-word records, every word distinct (some of them NaN or subnormal bit
+    /// patterns, which must pass through unchanged), from a buffer whose rows are not aligned
+    /// to eight bytes.
+    fn records(buf: &[u32]) -> [&[u32; 10]; LANES] {
+        std::array::from_fn(|l| {
+            let start = 1 + 13 * l;
+            buf[start..start + 10].try_into().expect("ten words")
+        })
+    }
+
+    /// The word pattern of lane `l`, word `k`.
+    fn word(l: usize, k: usize) -> u32 {
+        match (l + k) % 4 {
+            0 => 0x7fc0_0000 | (l * 16 + k) as u32,
+            1 => (l * 16 + k) as u32,
+            _ => 0x3f80_0000 + (l * 16 + k) as u32,
+        }
+    }
+
+    /// `transpose10` moves word `k` of record `l` to lane `l` of vector `k`, bits unchanged, and
+    /// `bits_eq` tests masked bits, on the portable lanes and (where the CPU has AVX2) on AVX2.
+    #[test]
+    fn records_transpose_and_bits() {
+        let mut buf = vec![0u32; 1 + 13 * LANES + 10];
+        for l in 0..LANES {
+            for k in 0..10 {
+                buf[1 + 13 * l + k] = word(l, k);
+            }
+        }
+        let rows = records(&buf);
+        let check = |lanes: [[f32; LANES]; 10], eq: [bool; LANES]| {
+            for (k, v) in lanes.iter().enumerate() {
+                for (l, x) in v.iter().enumerate() {
+                    assert_eq!(x.to_bits(), word(l, k), "word {k} of record {l}");
+                }
+            }
+            // Word 9 masked to its low nibble equals 9 where l·16 + 9 ends in 9: every lane.
+            assert_eq!(eq, [true; LANES]);
+        };
+        let p = Portable::transpose10(&rows);
+        let p_eq = p[9].bits_eq(0xf, 9).to_bools();
+        check(p.map(|v| v.0), p_eq);
+        // No lane's word 0 has all of 0xffff_ffff equal to 5 (a mask that can fail).
+        assert!(!p[0].bits_eq(u32::MAX, 5).any());
+        #[cfg(target_arch = "x86_64")]
+        if Level::detect() == Level::Avx2 {
+            /// # Safety
+            /// The CPU must support AVX2 and FMA.
+            #[target_feature(enable = "avx2,fma")]
+            unsafe fn run(rows: &[&[u32; 10]; LANES]) -> ([[f32; LANES]; 10], [bool; LANES], bool) {
+                use super::avx2::Avx;
+                let a = Avx::transpose10(rows);
+                let eq = a[9].bits_eq(0xf, 9).to_bools();
+                (a.map(|v| v.to_array()), eq, a[0].bits_eq(u32::MAX, 5).any())
+            }
+            // SAFETY: AVX2 and FMA were just detected.
+            let (lanes, eq, none) = unsafe { run(&rows) };
+            check(lanes, eq);
+            assert!(!none);
+        }
     }
 }

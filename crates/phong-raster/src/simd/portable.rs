@@ -198,4 +198,12 @@ impl Lanes for Portable {
             out[3 * i + 2] = z.0[i];
         }
     }
+    #[inline(always)]
+    fn transpose10(rows: &[&[u32; 10]; LANES]) -> [Self; 10] {
+        std::array::from_fn(|k| Portable(std::array::from_fn(|l| f32::from_bits(rows[l][k]))))
+    }
+    #[inline(always)]
+    fn bits_eq(self, mask: u32, value: u32) -> Self::Mask {
+        PortableMask(self.0.map(|x| x.to_bits() & mask == value))
+    }
 }

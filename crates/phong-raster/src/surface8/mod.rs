@@ -17,7 +17,7 @@
 mod finish;
 mod gather;
 
-use crate::scene_data::{SceneData, TriShade, INFO_MATERIAL_MASK, INFO_TWO_SIDED};
+use crate::scene_data::{SceneData, INFO_MATERIAL_MASK, INFO_TWO_SIDED};
 use crate::shade8::{Geom8, Mat8, Points8};
 use crate::simd::{LaneMask, Lanes, LANES, V3};
 use crate::view::View;
@@ -105,22 +105,36 @@ pub fn smooth_triangles8<V: Lanes>(
     for l in 1..LANES {
         recs8[l] = recs.get(ids[l].wrapping_sub(1) as usize)?;
     }
+    // The records as lanes: the vertex normals' nine coordinates and the info word.
+    let [ax, ay, az, bx, by, bz, cx, cy, cz, info] =
+        V::transpose10(&std::array::from_fn(|l| recs8[l].words()));
     let m0 = recs8[0].info & INFO_MATERIAL_MASK;
     // Phong mode (0), untextured, material m0; the two-sided bit may differ.
-    if recs8.iter().any(|t| t.info & !INFO_TWO_SIDED != m0) {
+    if (!info.bits_eq(!INFO_TWO_SIDED, m0)).any() {
         return None;
     }
-    let two_sided =
-        V::Mask::from_bools(std::array::from_fn(|l| recs8[l].info & INFO_TWO_SIDED != 0));
+    let two_sided = !info.bits_eq(INFO_TWO_SIDED, 0);
     let r = &view.rays;
     let d = primary_dirs::<V>(view, i0, j);
     let eye = V3::<V>::splat(r.eye);
     let (bu, bv) = V::load_pairs(bary);
     let [u, v, w, t] = triangle_hit(V::load(keys), bu, bv, &d, r.forward);
     let normal = interpolate(
-        corner::<V>(&recs8, 0),
-        corner::<V>(&recs8, 1),
-        corner::<V>(&recs8, 2),
+        V3 {
+            x: ax,
+            y: ay,
+            z: az,
+        },
+        V3 {
+            x: bx,
+            y: by,
+            z: bz,
+        },
+        V3 {
+            x: cx,
+            y: cy,
+            z: cz,
+        },
         [u, v, w],
     );
     let position = eye.add(d.scale(t));
@@ -164,16 +178,6 @@ fn interpolate<V: Lanes>(n0: V3<V>, n1: V3<V>, n2: V3<V>, [u, v, w]: [V; 3]) -> 
 fn unusable<V: Lanes>(len2: V) -> V::Mask {
     let zero = V::splat(0.0);
     !len2.gt(zero) | !(len2 * zero).eq(zero)
-}
-
-/// Vertex normal `k` of sixteen triangles, as lanes.
-#[inline(always)]
-fn corner<V: Lanes>(recs: &[&TriShade; LANES], k: usize) -> V3<V> {
-    V3 {
-        x: V::from_fn(|l| recs[l].normals[k].x),
-        y: V::from_fn(|l| recs[l].normals[k].y),
-        z: V::from_fn(|l| recs[l].normals[k].z),
-    }
 }
 
 /// The points of samples `(i0 + k, j)` for the `n ≤ 8` samples `hits`; lanes that show
