@@ -143,8 +143,14 @@ impl<V: Lanes> Visibility<V> for Unshadowed {
 /// square root and a reciprocal ([`Lanes::rsqrt`], [`Lanes::recip`]): no division.
 #[inline(always)]
 fn distance_terms<V: Lanes>(att: &Attenuation, d2: V) -> (V, V) {
-    let [a, b, c] = att.coefficients;
     let inv_d = d2.rsqrt();
+    (inv_d, attenuation(att, d2, inv_d))
+}
+
+/// The attenuation of [`distance_terms`] from `d2` and its `inv_d = 1/√d2`.
+#[inline(always)]
+fn attenuation<V: Lanes>(att: &Attenuation, d2: V, inv_d: V) -> V {
+    let [a, b, c] = att.coefficients;
     let d = d2 * inv_d;
     let q = (V::splat(c).mul_add(d, V::splat(b))).mul_add(d, V::splat(a));
     let mut f = q.recip();
@@ -156,7 +162,7 @@ fn distance_terms<V: Lanes>(att: &Attenuation, d2: V) -> (V, V) {
             .min(V::splat(1.0));
         f = f * (window * window);
     }
-    (inv_d, f)
+    f
 }
 
 /// Evaluates the formula at sixteen points.
@@ -255,13 +261,16 @@ pub fn shade8_masked<V: Lanes>(
             }
             Light::Spot(s) => {
                 let to = V3::splat(s.position).sub(p);
-                let (inv_d, f) = distance_terms(&s.attenuation, to.dot_fused(to));
-                let (ndt, tdv) = (n.dot_fused(to), to.dot_fused(v));
+                // The cone first: most groups lie outside a narrow spot's, and skip the rest.
+                let d2 = to.dot_fused(to);
+                let inv_d = d2.rsqrt();
                 let cos_gamma = -to.scale(inv_d).dot_fused(V3::splat(s.direction));
                 let inside = !cos_gamma.lt(V::splat(s.cone.cos_cutoff));
                 if !inside.any() {
                     continue;
                 }
+                let f = attenuation(&s.attenuation, d2, inv_d);
+                let (ndt, tdv) = (n.dot_fused(to), to.dot_fused(v));
                 let e = s.cone.exponent;
                 let mut spot = match whole(e) {
                     Some(0) => V::splat(1.0),
