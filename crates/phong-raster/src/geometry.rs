@@ -224,18 +224,23 @@ impl Binner<'_> {
             entries: [0; 8],
             len: 0,
         };
+        // Which of the eight are dropped (no sample, or a culled back face), as bits: one
+        // branch per triangle kept instead of two per triangle.
+        let mut cull = 0u32;
         for k in 0..8 {
+            let component = self.data.triangle_components[first as usize + k];
+            cull |= (self.cull_component[component as usize] as u32) << k;
+        }
+        let (outside, front) = (b.outside as u32, b.front as u32);
+        let keep = b.covers as u32 & !outside & !(cull & !front);
+        let mut todo = keep | outside;
+        while todo != 0 {
+            let k = todo.trailing_zeros() as usize;
+            todo &= todo - 1;
             let t = first + k as u32;
-            if b.outside >> k & 1 != 0 {
+            if outside >> k & 1 != 0 {
                 run.flush(&mut chunk.bins);
                 self.bin_triangle(t, chunk);
-                continue;
-            }
-            if b.covers >> k & 1 == 0 {
-                continue;
-            }
-            let cull_back = self.cull_component[self.data.triangle_components[t as usize] as usize];
-            if cull_back && b.front >> k & 1 == 0 {
                 continue;
             }
             let (tx0, tx1, ty0, ty1) = (b.tx0[k], b.tx1[k], b.ty0[k], b.ty1[k]);
