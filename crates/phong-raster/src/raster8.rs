@@ -208,7 +208,13 @@ pub(crate) fn draw8(
     let mut u = [[0f32; 8]; STEPS];
     let mut v = [[0f32; 8]; STEPS];
     let mut at = [[0i32; 8]; STEPS];
-    for step in 0..STEPS {
+    // As many steps as the largest box drawn in lanes holds (most boxes of a dense mesh hold
+    // two to four samples).
+    let steps = lanes_i(_mm256_and_si256(count, in_lanes))
+        .into_iter()
+        .max()
+        .unwrap_or(0) as usize;
+    for step in 0..steps.min(STEPS) {
         let valid = _mm256_cmpgt_epi32(count, s(step as i32));
         let or = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
         let inside = _mm256_andnot_si256(_mm256_cmpgt_epi32(zero, or), valid);
