@@ -198,21 +198,19 @@ unsafe fn mask64(m: __m256i) -> u32 {
 /// orientation `≥ 0` as inside — the fill rule's strict test on some edges ignored, so a
 /// sample the rasterizer would count is never missed (a triangle kept here and covering
 /// nothing is drawn as before, to no effect).
+///
+/// `small` marks the triangles under 64 samples across, `area` their signed doubled areas
+/// (exact in `i32` for those).
 #[target_feature(enable = "avx2")]
 #[inline]
 fn misses_samples(
     xs: [__m256i; 3],
     ys: [__m256i; 3],
-    (min_x, max_x): (__m256i, __m256i),
-    (min_y, max_y): (__m256i, __m256i),
+    small: __m256i,
+    area: __m256i,
     [i0, i1, j0, j1]: [__m256i; 4],
 ) -> u8 {
     let s = _mm256_set1_epi32;
-    let limit = s(1 << 14);
-    let small = _mm256_and_si256(
-        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_x, min_x)),
-        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_y, min_y)),
-    );
     let (wide, tall) = (_mm256_sub_epi32(i1, i0), _mm256_sub_epi32(j1, j0));
     let tested = _mm256_and_si256(
         small,
@@ -225,16 +223,6 @@ fn misses_samples(
         return 0;
     }
     // The orientation: all ones where the signed area is negative (exact in i32 here).
-    let area = _mm256_sub_epi32(
-        _mm256_mullo_epi32(
-            _mm256_sub_epi32(xs[1], xs[0]),
-            _mm256_sub_epi32(ys[2], ys[0]),
-        ),
-        _mm256_mullo_epi32(
-            _mm256_sub_epi32(ys[1], ys[0]),
-            _mm256_sub_epi32(xs[2], xs[0]),
-        ),
-    );
     let flip = _mm256_srai_epi32::<31>(area);
     // The first sample centre of the box, and the other three's presence.
     let one = 1 << SUBPIXEL_BITS;
@@ -306,32 +294,51 @@ pub(crate) fn bins8(
     let zero = _mm256_setzero_si256();
     let outside = _mm256_or_si256(_mm256_or_si256(o0, o1), o2);
     let outside = !_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(outside, zero)));
-    // Twice the signed area, (x1 − x0)(y2 − y0) − (y1 − y0)(x2 − x0), in i64: the differences
-    // fit i32 inside the guard band, the products do not. `mul_epi32` multiplies the low
-    // (even) lanes of each 64-bit pair; the odd lanes are shifted down first.
-    let (dx1, dy2) = (_mm256_sub_epi32(x1, x0), _mm256_sub_epi32(y2, y0));
-    let (dy1, dx2) = (_mm256_sub_epi32(y1, y0), _mm256_sub_epi32(x2, x0));
-    let area = |a: __m256i, b: __m256i, c: __m256i, d: __m256i| {
-        _mm256_sub_epi64(_mm256_mul_epi32(a, b), _mm256_mul_epi32(c, d))
-    };
-    let odd = |v: __m256i| _mm256_srli_epi64::<32>(v);
-    let area_even = area(dx1, dy2, dy1, dx2);
-    let area_odd = area(odd(dx1), odd(dy2), odd(dy1), odd(dx2));
-    let (flat, front) = unsafe {
-        (
-            interleave(
-                mask64(_mm256_cmpeq_epi64(area_even, zero)),
-                mask64(_mm256_cmpeq_epi64(area_odd, zero)),
-            ),
-            interleave(
-                mask64(_mm256_cmpgt_epi64(zero, area_even)),
-                mask64(_mm256_cmpgt_epi64(zero, area_odd)),
-            ),
-        )
-    };
-    // The bounding box's first and last sample centres, clamped to the grid.
+    // The bounding box, and which triangles are under 64 samples across (most of a dense
+    // mesh): their products below fit i32.
     let min3 = |a, b, c| _mm256_min_epi32(_mm256_min_epi32(a, b), c);
     let max3 = |a, b, c| _mm256_max_epi32(_mm256_max_epi32(a, b), c);
+    let (min_x, max_x) = (min3(x0, x1, x2), max3(x0, x1, x2));
+    let (min_y, max_y) = (min3(y0, y1, y2), max3(y0, y1, y2));
+    let limit = _mm256_set1_epi32(1 << 14);
+    let small = _mm256_and_si256(
+        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_x, min_x)),
+        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_y, min_y)),
+    );
+    // Twice the signed area, (x1 − x0)(y2 − y0) − (y1 − y0)(x2 − x0): in i32 lanes where all
+    // eight are small, else in i64 (the differences fit i32 inside the guard band, the
+    // products do not; `mul_epi32` multiplies the low (even) lanes of each 64-bit pair, the
+    // odd lanes are shifted down first).
+    let (dx1, dy2) = (_mm256_sub_epi32(x1, x0), _mm256_sub_epi32(y2, y0));
+    let (dy1, dx2) = (_mm256_sub_epi32(y1, y0), _mm256_sub_epi32(x2, x0));
+    let area32 = _mm256_sub_epi32(_mm256_mullo_epi32(dx1, dy2), _mm256_mullo_epi32(dy1, dx2));
+    let bits = |m: __m256i| _mm256_movemask_ps(_mm256_castsi256_ps(m)) as u8;
+    let (flat, front) = if bits(small) == 0xff {
+        (
+            bits(_mm256_cmpeq_epi32(area32, zero)),
+            bits(_mm256_cmpgt_epi32(zero, area32)),
+        )
+    } else {
+        let area = |a: __m256i, b: __m256i, c: __m256i, d: __m256i| {
+            _mm256_sub_epi64(_mm256_mul_epi32(a, b), _mm256_mul_epi32(c, d))
+        };
+        let odd = |v: __m256i| _mm256_srli_epi64::<32>(v);
+        let area_even = area(dx1, dy2, dy1, dx2);
+        let area_odd = area(odd(dx1), odd(dy2), odd(dy1), odd(dx2));
+        unsafe {
+            (
+                interleave(
+                    mask64(_mm256_cmpeq_epi64(area_even, zero)),
+                    mask64(_mm256_cmpeq_epi64(area_odd, zero)),
+                ),
+                interleave(
+                    mask64(_mm256_cmpgt_epi64(zero, area_even)),
+                    mask64(_mm256_cmpgt_epi64(zero, area_odd)),
+                ),
+            )
+        }
+    };
+    // The bounding box's first and last sample centres, clamped to the grid.
     let half = 1i32 << (SUBPIXEL_BITS - 1);
     let up = _mm256_set1_epi32((1 << SUBPIXEL_BITS) - 1 - half);
     let down = _mm256_set1_epi32(half);
@@ -340,19 +347,13 @@ pub(crate) fn bins8(
         let l = _mm256_srai_epi32::<8>(_mm256_sub_epi32(c, down));
         _mm256_min_epi32(l, _mm256_set1_epi32(n as i32 - 1))
     };
-    let i0 = first(min3(x0, x1, x2));
-    let i1 = last(max3(x0, x1, x2), w);
-    let j0 = first(min3(y0, y1, y2));
-    let j1 = last(max3(y0, y1, y2), h);
+    let i0 = first(min_x);
+    let i1 = last(max_x, w);
+    let j0 = first(min_y);
+    let j1 = last(max_y, h);
     let empty = _mm256_or_si256(_mm256_cmpgt_epi32(i0, i1), _mm256_cmpgt_epi32(j0, j1));
     let empty = _mm256_movemask_ps(_mm256_castsi256_ps(empty)) as u8;
-    let misses = misses_samples(
-        [x0, x1, x2],
-        [y0, y1, y2],
-        (min3(x0, x1, x2), max3(x0, x1, x2)),
-        (min3(y0, y1, y2), max3(y0, y1, y2)),
-        [i0, i1, j0, j1],
-    );
+    let misses = misses_samples([x0, x1, x2], [y0, y1, y2], small, area32, [i0, i1, j0, j1]);
     // Where the box holds samples they lie in the grid, so the tiles need no clamping.
     let tile = |v, s: u32| _mm256_srlv_epi32(v, _mm256_set1_epi32(s as i32));
     let store = |v| {
@@ -540,7 +541,7 @@ mod tests {
             }
         }
         let n = vertices.len() as u64;
-        let (mut cases, mut misses) = (0, 0);
+        let (mut cases, mut misses, mut small_batches) = (0, 0, 0);
         for round in 0..20_000 {
             let tris: [[u32; 3]; 8] = std::array::from_fn(|k| {
                 // A cluster's three vertices (in either order), a repeat (no area) or a
@@ -560,6 +561,16 @@ mod tests {
             });
             // SAFETY: AVX2 was detected above.
             let got = unsafe { bins8(&tris, &vertices, grid.grid_w, grid.grid_h, shifts) };
+            // Batches of eight small triangles take the i32 area.
+            let small = |t: &[u32; 3]| {
+                let v = t.map(|i| vertices[i as usize]);
+                let extent = |c: fn(&ScreenVertex) -> i32| {
+                    let (lo, hi) = (v.iter().map(c).min(), v.iter().map(c).max());
+                    hi.unwrap() - lo.unwrap()
+                };
+                extent(|v| v.x) < 1 << 14 && extent(|v| v.y) < 1 << 14
+            };
+            small_batches += tris.iter().all(small) as u32;
             for (k, t) in tris.iter().enumerate() {
                 let v = t.map(|i| vertices[i as usize]);
                 let out = v.iter().any(|v| v.outside != 0);
@@ -596,6 +607,10 @@ mod tests {
         }
         // Enough of every kind: the generator is not degenerate.
         assert!(cases > 20_000, "{cases} covering triangles");
+        assert!(
+            small_batches > 100,
+            "{small_batches} batches of small triangles"
+        );
         assert!(
             misses > 1_000,
             "{misses} triangles dropped as covering nothing"
