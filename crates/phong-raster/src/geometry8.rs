@@ -147,13 +147,17 @@ pub(crate) struct Bins8 {
     pub ty1: [i32; 8],
 }
 
-/// The x, y and outcode lanes of corner `j` of the eight triangles: each vertex is one
-/// 16-byte load (`x, y, key, outside`), the eight are transposed in registers.
+/// The x, y, depth-key and outcode lanes of corner `j` of the eight triangles: each vertex is
+/// one 16-byte load (`x, y, key, outside`), the eight are transposed in registers.
 ///
 /// # Safety
-/// AVX2 must be available (it is inlined into [`bins8`]).
+/// AVX2 must be available (it is inlined into [`bins8`] and [`crate::raster8::draw8`]).
 #[inline(always)]
-unsafe fn corner(tris: &[[u32; 3]; 8], vertices: &[ScreenVertex], j: usize) -> [__m256i; 3] {
+pub(crate) unsafe fn corner(
+    tris: &[[u32; 3]; 8],
+    vertices: &[ScreenVertex],
+    j: usize,
+) -> [__m256i; 4] {
     // SAFETY: AVX2 is available (the caller's contract); each load reads one valid 16-byte
     // `repr(C)` vertex.
     unsafe {
@@ -175,6 +179,7 @@ unsafe fn corner(tris: &[[u32; 3]; 8], vertices: &[ScreenVertex], j: usize) -> [
         [
             _mm256_unpacklo_epi64(t0, t2),
             _mm256_unpackhi_epi64(t0, t2),
+            _mm256_unpacklo_epi64(t1, t3),
             _mm256_unpackhi_epi64(t1, t3),
         ]
     }
@@ -288,9 +293,9 @@ pub(crate) fn bins8(
     (shift_w, shift_h): (u32, u32),
 ) -> Bins8 {
     // SAFETY (here and for `mask64`): this function runs only with AVX2.
-    let [x0, y0, o0] = unsafe { corner(tris, vertices, 0) };
-    let [x1, y1, o1] = unsafe { corner(tris, vertices, 1) };
-    let [x2, y2, o2] = unsafe { corner(tris, vertices, 2) };
+    let [x0, y0, _, o0] = unsafe { corner(tris, vertices, 0) };
+    let [x1, y1, _, o1] = unsafe { corner(tris, vertices, 1) };
+    let [x2, y2, _, o2] = unsafe { corner(tris, vertices, 2) };
     let zero = _mm256_setzero_si256();
     let outside = _mm256_or_si256(_mm256_or_si256(o0, o1), o2);
     let outside = !_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(outside, zero)));
@@ -377,22 +382,8 @@ pub(crate) fn bins8(
 mod tests {
     use super::*;
     use crate::raster::footprint;
+    use crate::test_rng::Rng;
     use crate::tiles::TileGrid;
-
-    /// A small deterministic generator (xorshift; the integration tests' `common::rng` is not
-    /// reachable from a unit test, and these need integers).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-        fn range(&mut self, lo: i64, hi: i64) -> i32 {
-            (lo + (self.next() % (hi - lo) as u64) as i64) as i32
-        }
-    }
 
     /// The scalar transform of the geometry stage, for one position.
     fn scalar_vertex(m: &Mat4, planes: &ClipPlanes, p: Vec3) -> ScreenVertex {

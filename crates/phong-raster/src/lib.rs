@@ -70,6 +70,8 @@ pub mod simd;
 pub mod spec_floor;
 pub mod surface;
 pub mod surface8;
+#[cfg(all(test, target_arch = "x86_64"))]
+mod test_rng;
 pub mod tiles;
 pub mod view;
 

@@ -13,6 +13,7 @@
 //! thin one, no AVX2) is drawn by [`draw_with_ids`] in its turn. `tests` compares the two
 //! buffer for buffer.
 
+use crate::geometry8::corner;
 use crate::raster::{draw_with_ids, ScreenVertex, TileTarget, SMALL_BOX, SUBPIXEL_BITS};
 use std::arch::x86_64::*;
 
@@ -21,39 +22,6 @@ const _: () = assert!(SUBPIXEL_BITS == 8);
 
 /// The most samples a box drawn in lanes holds.
 const STEPS: usize = SMALL_BOX as usize;
-
-/// The x, y and depth-key lanes of corner `j` of the eight triangles (one 16-byte load per
-/// vertex, transposed in registers).
-///
-/// # Safety
-/// AVX2 must be available (it is inlined into [`draw8`]).
-#[inline(always)]
-unsafe fn corner(tris: &[[u32; 3]; 8], vertices: &[ScreenVertex], j: usize) -> [__m256i; 3] {
-    // SAFETY: AVX2 is available (the caller's contract); each load reads one valid 16-byte
-    // `repr(C)` vertex.
-    unsafe {
-        let load = |k: usize| {
-            let v: *const ScreenVertex = &vertices[tris[k][j] as usize];
-            _mm_loadu_si128(v.cast())
-        };
-        let (r0, r1, r2, r3) = (load(0), load(1), load(2), load(3));
-        let (r4, r5, r6, r7) = (load(4), load(5), load(6), load(7));
-        let a0 = _mm256_inserti128_si256::<1>(_mm256_castsi128_si256(r0), r4);
-        let a1 = _mm256_inserti128_si256::<1>(_mm256_castsi128_si256(r1), r5);
-        let a2 = _mm256_inserti128_si256::<1>(_mm256_castsi128_si256(r2), r6);
-        let a3 = _mm256_inserti128_si256::<1>(_mm256_castsi128_si256(r3), r7);
-        // [x0 x1 y0 y1 | x4 x5 y4 y5], [key0 key1 out0 out1 | …], the same for 2, 3 and 6, 7.
-        let t0 = _mm256_unpacklo_epi32(a0, a1);
-        let t1 = _mm256_unpackhi_epi32(a0, a1);
-        let t2 = _mm256_unpacklo_epi32(a2, a3);
-        let t3 = _mm256_unpackhi_epi32(a2, a3);
-        [
-            _mm256_unpacklo_epi64(t0, t2),
-            _mm256_unpackhi_epi64(t0, t2),
-            _mm256_unpacklo_epi64(t1, t3),
-        ]
-    }
-}
 
 /// Eight lanes to an array.
 #[inline(always)]
@@ -91,9 +59,9 @@ pub(crate) fn draw8(
     t: &mut TileTarget,
 ) -> u32 {
     // SAFETY: this function runs only with AVX2.
-    let [x0, y0, k0] = unsafe { corner(tris, vertices, 0) };
-    let [x1, y1, k1] = unsafe { corner(tris, vertices, 1) };
-    let [x2, y2, k2] = unsafe { corner(tris, vertices, 2) };
+    let [x0, y0, k0, _] = unsafe { corner(tris, vertices, 0) };
+    let [x1, y1, k1, _] = unsafe { corner(tris, vertices, 1) };
+    let [x2, y2, k2, _] = unsafe { corner(tris, vertices, 2) };
     let s = _mm256_set1_epi32;
     let zero = _mm256_setzero_si256();
     let min3 = |a, b, c| _mm256_min_epi32(_mm256_min_epi32(a, b), c);
@@ -292,21 +260,8 @@ fn draw_scalar(
 mod tests {
     use super::*;
     use crate::raster::NO_BARY;
+    use crate::test_rng::Rng;
     use crate::tiles::TileRect;
-
-    /// A small deterministic generator (xorshift).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-        fn range(&mut self, lo: i64, hi: i64) -> i32 {
-            (lo + (self.next() % (hi - lo) as u64) as i64) as i32
-        }
-    }
 
     /// Buffers of one tile.
     struct Buffers {
