@@ -10,7 +10,7 @@
 //! the visibility pass. The lanes compute the scalar path's bits exactly — integers that fit
 //! `i32` (the triangles taken here are under 64 samples across), and the same `f32` operations
 //! in the same order (no fused multiply-adds) — and every other triangle (a larger box, a long
-//! thin one, no AVX2) is drawn by [`draw_with_ids`] in its turn. `tests` compares the two
+//! thin one) is drawn by [`draw_with_ids`] in its turn (without AVX2 the rasterizer draws them all so). `tests` compares the two
 //! buffer for buffer.
 
 use crate::geometry8::corner;
@@ -24,17 +24,23 @@ const _: () = assert!(SUBPIXEL_BITS == 8);
 const STEPS: usize = SMALL_BOX as usize;
 
 /// Eight lanes to an array.
+///
+/// # Safety
+/// AVX must be available (it is inlined into [`draw8`]).
 #[inline(always)]
-fn lanes_i(v: __m256i) -> [i32; 8] {
+unsafe fn lanes_i(v: __m256i) -> [i32; 8] {
     let mut a = [0i32; 8];
-    // SAFETY: `a` holds eight i32; AVX is available wherever this is inlined (into `draw8`).
+    // SAFETY: `a` holds eight i32; AVX is available (the caller's contract).
     unsafe { _mm256_storeu_si256(a.as_mut_ptr().cast(), v) };
     a
 }
 
 /// Eight lanes to an array.
+///
+/// # Safety
+/// As for [`lanes_i`].
 #[inline(always)]
-fn lanes_f(v: __m256) -> [f32; 8] {
+unsafe fn lanes_f(v: __m256) -> [f32; 8] {
     let mut a = [0f32; 8];
     // SAFETY: as for `lanes_i`.
     unsafe { _mm256_storeu_ps(a.as_mut_ptr(), v) };
@@ -178,7 +184,8 @@ pub(crate) fn draw8(
     let mut at = [[0i32; 8]; STEPS];
     // As many steps as the largest box drawn in lanes holds (most boxes of a dense mesh hold
     // two to four samples).
-    let steps = lanes_i(_mm256_and_si256(count, in_lanes))
+    // SAFETY (here and for the other `lanes_i`, `lanes_f`): this function runs with AVX2.
+    let steps = unsafe { lanes_i(_mm256_and_si256(count, in_lanes)) }
         .into_iter()
         .max()
         .unwrap_or(0) as usize;
@@ -193,14 +200,14 @@ pub(crate) fn draw8(
             _mm256_add_ps(_mm256_mul_ps(w(1), keys[0]), _mm256_mul_ps(w(2), keys[1])),
             _mm256_mul_ps(w(0), keys[2]),
         );
-        key[step] = lanes_f(_mm256_mul_ps(sum, inv_area));
+        key[step] = unsafe { lanes_f(_mm256_mul_ps(sum, inv_area)) };
         let (eu, ev) = (pick(swapped, e[0], e[2]), pick(swapped, e[2], e[0]));
         let weight = |e: __m256i, b: __m256i, scale| {
             _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_sub_epi32(e, b)), scale)
         };
-        u[step] = lanes_f(weight(eu, bu, su));
-        v[step] = lanes_f(weight(ev, bv, sv));
-        at[step] = lanes_i(idx);
+        u[step] = unsafe { lanes_f(weight(eu, bu, su)) };
+        v[step] = unsafe { lanes_f(weight(ev, bv, sv)) };
+        at[step] = unsafe { lanes_i(idx) };
         // The next sample: one right, or the next row's first where this one ends a row.
         let next = _mm256_add_epi32(col, s(1));
         let wraps = _mm256_cmpeq_epi32(next, bw);
@@ -210,7 +217,7 @@ pub(crate) fn draw8(
         }
         idx = _mm256_add_epi32(idx, pick(wraps, idx_wrap, s(1)));
     }
-    let inside_bits = lanes_i(inside_bits);
+    let inside_bits = unsafe { lanes_i(inside_bits) };
     for (lane, &id) in ids.iter().enumerate().take(n) {
         let bit = 1u32 << lane;
         if in_lanes_bits & bit != 0 {

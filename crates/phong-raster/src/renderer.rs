@@ -374,7 +374,8 @@ fn draw_binned_avx2(data: &SceneData, geometry: &Geometry, t: usize, target: &mu
         }
     }
     if n > 0 {
-        // The lanes past `n` hold earlier triangles' indices: valid, and not drawn.
+        // The lanes past `n` hold earlier triangles' indices or zeros (vertex 0 exists: a
+        // triangle was binned): valid, and not drawn.
         crate::raster8::draw8(&tris, &ids, n, verts, target);
     }
 }

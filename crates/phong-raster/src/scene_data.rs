@@ -54,6 +54,7 @@ pub const MODE_GOURAUD: u32 = 2;
 
 /// What the shading pass reads of one triangle, in one place (one cache line at most, where
 /// the index, position and normal arrays would be five scattered loads).
+///
 /// `repr(C)`, ten 32-bit words: the shading pass loads sixteen records as lanes
 /// ([`crate::simd::Lanes::transpose10`], through [`TriShade::words`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
