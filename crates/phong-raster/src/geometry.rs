@@ -255,12 +255,8 @@ impl Binner<'_> {
                 continue;
             }
             run.flush(&mut chunk.bins);
-            for ty in ty0..=ty1 {
-                let row = ty as usize * self.tiles.tiles_x as usize;
-                for tx in tx0..=tx1 {
-                    chunk.bins[row + tx as usize].push(t);
-                }
-            }
+            let tiles = [tx0, tx1, ty0, ty1].map(|v| v as u32);
+            push_tiles(self.tiles, tiles, t, &mut chunk.bins);
         }
         run.flush(&mut chunk.bins);
     }
@@ -297,6 +293,7 @@ impl Run {
         self.len = 0;
     }
 }
+
 /// Adds `entry` to the bins of the tiles the triangle's bounding box touches; false if it was
 /// culled or covers no sample.
 #[inline]
@@ -315,11 +312,17 @@ fn push(
     }
     let (tx0, tx1) = (tiles.tile_x(f.i0), tiles.tile_x(f.i1));
     let (ty0, ty1) = (tiles.tile_y(f.j0), tiles.tile_y(f.j1));
+    push_tiles(tiles, [tx0, tx1, ty0, ty1], entry, bins);
+    true
+}
+
+/// Adds `entry` to the bins of tiles `[tx0, tx1, ty0, ty1]` (inclusive), row by row.
+#[inline(always)]
+fn push_tiles(tiles: &TileGrid, [tx0, tx1, ty0, ty1]: [u32; 4], entry: u32, bins: &mut [Vec<u32>]) {
     for ty in ty0..=ty1 {
         let row = (ty * tiles.tiles_x) as usize;
         for tx in tx0..=tx1 {
             bins[row + tx as usize].push(entry);
         }
     }
-    true
 }

@@ -195,6 +195,84 @@ unsafe fn mask64(m: __m256i) -> u32 {
     unsafe { _mm256_movemask_pd(_mm256_castsi256_pd(m)) as u32 }
 }
 
+/// Eight `i32` lanes as an array.
+///
+/// # Safety
+/// AVX must be available (it is inlined into the AVX2 kernels here and in
+/// [`crate::raster8`]).
+#[inline(always)]
+pub(crate) unsafe fn lanes_i32(v: __m256i) -> [i32; 8] {
+    let mut a = [0i32; 8];
+    // SAFETY: `a` holds eight i32; AVX is available (the caller's contract).
+    unsafe { _mm256_storeu_si256(a.as_mut_ptr().cast(), v) };
+    a
+}
+
+/// Where eight triangles lie, from their corners' fixed-point `xs`, `ys`.
+pub(crate) struct Extent8 {
+    /// The bounding box's smallest and largest x.
+    pub min_x: __m256i,
+    /// … x.
+    pub max_x: __m256i,
+    /// … and y.
+    pub min_y: __m256i,
+    /// … y.
+    pub max_y: __m256i,
+    /// All ones for the triangles under 64 samples across (most of a dense mesh's), whose
+    /// edge-function products fit `i32`.
+    pub small: __m256i,
+    /// Twice the signed area, `(x1 − x0)(y2 − y0) − (y1 − y0)(x2 − x0)`, in `i32`: exact for
+    /// the `small` triangles.
+    pub area: __m256i,
+}
+
+/// [`Extent8`] of eight triangles.
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) fn extent8(xs: [__m256i; 3], ys: [__m256i; 3]) -> Extent8 {
+    let min3 = |a, b, c| _mm256_min_epi32(_mm256_min_epi32(a, b), c);
+    let max3 = |a, b, c| _mm256_max_epi32(_mm256_max_epi32(a, b), c);
+    let (min_x, max_x) = (min3(xs[0], xs[1], xs[2]), max3(xs[0], xs[1], xs[2]));
+    let (min_y, max_y) = (min3(ys[0], ys[1], ys[2]), max3(ys[0], ys[1], ys[2]));
+    let limit = _mm256_set1_epi32(1 << 14);
+    let small = _mm256_and_si256(
+        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_x, min_x)),
+        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_y, min_y)),
+    );
+    let d = |v: [__m256i; 3], k: usize| _mm256_sub_epi32(v[k], v[0]);
+    let area = _mm256_sub_epi32(
+        _mm256_mullo_epi32(d(xs, 1), d(ys, 2)),
+        _mm256_mullo_epi32(d(ys, 1), d(xs, 2)),
+    );
+    Extent8 {
+        min_x,
+        max_x,
+        min_y,
+        max_y,
+        small,
+        area,
+    }
+}
+
+/// The first sample index whose centre is at or after fixed coordinate `c`, per lane (the
+/// lanes of [`crate::raster`]'s `first_sample`).
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) fn first_sample8(c: __m256i) -> __m256i {
+    let up = (1 << SUBPIXEL_BITS) - 1 - (1 << (SUBPIXEL_BITS - 1));
+    _mm256_srai_epi32::<8>(_mm256_add_epi32(c, _mm256_set1_epi32(up)))
+}
+
+/// The last sample index whose centre is at or before fixed coordinate `c`, per lane.
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) fn last_sample8(c: __m256i) -> __m256i {
+    _mm256_srai_epi32::<8>(_mm256_sub_epi32(
+        c,
+        _mm256_set1_epi32(1 << (SUBPIXEL_BITS - 1)),
+    ))
+}
+
 /// The triangles that certainly cover no sample although their bounding boxes hold some: a
 /// mesh of triangles about a sample in size has many (a fifth of the dense bench mesh's),
 /// and not binning them spares the visibility pass their set-up. Only triangles less than
@@ -299,24 +377,18 @@ pub(crate) fn bins8(
     let zero = _mm256_setzero_si256();
     let outside = _mm256_or_si256(_mm256_or_si256(o0, o1), o2);
     let outside = !_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(outside, zero)));
-    // The bounding box, and which triangles are under 64 samples across (most of a dense
-    // mesh): their products below fit i32.
-    let min3 = |a, b, c| _mm256_min_epi32(_mm256_min_epi32(a, b), c);
-    let max3 = |a, b, c| _mm256_max_epi32(_mm256_max_epi32(a, b), c);
-    let (min_x, max_x) = (min3(x0, x1, x2), max3(x0, x1, x2));
-    let (min_y, max_y) = (min3(y0, y1, y2), max3(y0, y1, y2));
-    let limit = _mm256_set1_epi32(1 << 14);
-    let small = _mm256_and_si256(
-        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_x, min_x)),
-        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_y, min_y)),
-    );
-    // Twice the signed area, (x1 − x0)(y2 − y0) − (y1 − y0)(x2 − x0): in i32 lanes where all
-    // eight are small, else in i64 (the differences fit i32 inside the guard band, the
-    // products do not; `mul_epi32` multiplies the low (even) lanes of each 64-bit pair, the
-    // odd lanes are shifted down first).
-    let (dx1, dy2) = (_mm256_sub_epi32(x1, x0), _mm256_sub_epi32(y2, y0));
-    let (dy1, dx2) = (_mm256_sub_epi32(y1, y0), _mm256_sub_epi32(x2, x0));
-    let area32 = _mm256_sub_epi32(_mm256_mullo_epi32(dx1, dy2), _mm256_mullo_epi32(dy1, dx2));
+    // The bounding box, and which triangles are under 64 samples across.
+    let Extent8 {
+        min_x,
+        max_x,
+        min_y,
+        max_y,
+        small,
+        area: area32,
+    } = extent8([x0, x1, x2], [y0, y1, y2]);
+    // Twice the signed area: `area32` where all eight are small, else in i64 (the differences
+    // fit i32 inside the guard band, the products do not; `mul_epi32` multiplies the low
+    // (even) lanes of each 64-bit pair, the odd lanes are shifted down first).
     let bits = |m: __m256i| _mm256_movemask_ps(_mm256_castsi256_ps(m)) as u8;
     let (flat, front) = if bits(small) == 0xff {
         (
@@ -324,6 +396,8 @@ pub(crate) fn bins8(
             bits(_mm256_cmpgt_epi32(zero, area32)),
         )
     } else {
+        let (dx1, dy2) = (_mm256_sub_epi32(x1, x0), _mm256_sub_epi32(y2, y0));
+        let (dy1, dx2) = (_mm256_sub_epi32(y1, y0), _mm256_sub_epi32(x2, x0));
         let area = |a: __m256i, b: __m256i, c: __m256i, d: __m256i| {
             _mm256_sub_epi64(_mm256_mul_epi32(a, b), _mm256_mul_epi32(c, d))
         };
@@ -344,29 +418,18 @@ pub(crate) fn bins8(
         }
     };
     // The bounding box's first and last sample centres, clamped to the grid.
-    let half = 1i32 << (SUBPIXEL_BITS - 1);
-    let up = _mm256_set1_epi32((1 << SUBPIXEL_BITS) - 1 - half);
-    let down = _mm256_set1_epi32(half);
-    let first = |c| _mm256_max_epi32(_mm256_srai_epi32::<8>(_mm256_add_epi32(c, up)), zero);
-    let last = |c, n: u32| {
-        let l = _mm256_srai_epi32::<8>(_mm256_sub_epi32(c, down));
-        _mm256_min_epi32(l, _mm256_set1_epi32(n as i32 - 1))
-    };
-    let i0 = first(min_x);
-    let i1 = last(max_x, w);
-    let j0 = first(min_y);
-    let j1 = last(max_y, h);
+    let clamp = |v, n: u32| _mm256_min_epi32(v, _mm256_set1_epi32(n as i32 - 1));
+    let i0 = _mm256_max_epi32(first_sample8(min_x), zero);
+    let i1 = clamp(last_sample8(max_x), w);
+    let j0 = _mm256_max_epi32(first_sample8(min_y), zero);
+    let j1 = clamp(last_sample8(max_y), h);
     let empty = _mm256_or_si256(_mm256_cmpgt_epi32(i0, i1), _mm256_cmpgt_epi32(j0, j1));
     let empty = _mm256_movemask_ps(_mm256_castsi256_ps(empty)) as u8;
     let misses = misses_samples([x0, x1, x2], [y0, y1, y2], small, area32, [i0, i1, j0, j1]);
     // Where the box holds samples they lie in the grid, so the tiles need no clamping.
     let tile = |v, s: u32| _mm256_srlv_epi32(v, _mm256_set1_epi32(s as i32));
-    let store = |v| {
-        let mut a = [0i32; 8];
-        // SAFETY: `a` holds eight i32.
-        unsafe { _mm256_storeu_si256(a.as_mut_ptr().cast(), v) };
-        a
-    };
+    // SAFETY: AVX2 is available here.
+    let store = |v| unsafe { lanes_i32(v) };
     Bins8 {
         outside: outside as u8,
         covers: !(flat | empty | misses),

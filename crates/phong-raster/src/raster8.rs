@@ -13,7 +13,7 @@
 //! thin one) is drawn by [`draw_with_ids`] in its turn (without AVX2 the rasterizer draws them all so). `tests` compares the two
 //! buffer for buffer.
 
-use crate::geometry8::corner;
+use crate::geometry8::{corner, extent8, first_sample8, lanes_i32, last_sample8, Extent8};
 use crate::raster::{draw_with_ids, ScreenVertex, TileTarget, SMALL_BOX, SUBPIXEL_BITS};
 use std::arch::x86_64::*;
 
@@ -28,21 +28,9 @@ const STEPS: usize = SMALL_BOX as usize;
 /// # Safety
 /// AVX must be available (it is inlined into [`draw8`]).
 #[inline(always)]
-unsafe fn lanes_i(v: __m256i) -> [i32; 8] {
-    let mut a = [0i32; 8];
-    // SAFETY: `a` holds eight i32; AVX is available (the caller's contract).
-    unsafe { _mm256_storeu_si256(a.as_mut_ptr().cast(), v) };
-    a
-}
-
-/// Eight lanes to an array.
-///
-/// # Safety
-/// As for [`lanes_i`].
-#[inline(always)]
 unsafe fn lanes_f(v: __m256) -> [f32; 8] {
     let mut a = [0f32; 8];
-    // SAFETY: as for `lanes_i`.
+    // SAFETY: `a` holds eight f32; AVX is available (the caller's contract).
     unsafe { _mm256_storeu_ps(a.as_mut_ptr(), v) };
     a
 }
@@ -70,20 +58,16 @@ pub(crate) fn draw8(
     let [x2, y2, k2, _] = unsafe { corner(tris, vertices, 2) };
     let s = _mm256_set1_epi32;
     let zero = _mm256_setzero_si256();
-    let min3 = |a, b, c| _mm256_min_epi32(_mm256_min_epi32(a, b), c);
-    let max3 = |a, b, c| _mm256_max_epi32(_mm256_max_epi32(a, b), c);
-    let (min_x, max_x) = (min3(x0, x1, x2), max3(x0, x1, x2));
-    let (min_y, max_y) = (min3(y0, y1, y2), max3(y0, y1, y2));
-    // Under 64 samples across: every product below is exact in i32.
-    let limit = s(1 << 14);
-    let small = _mm256_and_si256(
-        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_x, min_x)),
-        _mm256_cmpgt_epi32(limit, _mm256_sub_epi32(max_y, min_y)),
-    );
-    let area = _mm256_sub_epi32(
-        _mm256_mullo_epi32(_mm256_sub_epi32(x1, x0), _mm256_sub_epi32(y2, y0)),
-        _mm256_mullo_epi32(_mm256_sub_epi32(y1, y0), _mm256_sub_epi32(x2, x0)),
-    );
+    // Only triangles under 64 samples across are drawn in lanes: every product below is exact
+    // in i32 for them.
+    let Extent8 {
+        min_x,
+        max_x,
+        min_y,
+        max_y,
+        small,
+        area,
+    } = extent8([x0, x1, x2], [y0, y1, y2]);
     // Clockwise as drawn (negative area): vertices 1 and 2 change places.
     let swapped = _mm256_cmpgt_epi32(zero, area);
     let pick = |m: __m256i, a: __m256i, b: __m256i| {
@@ -98,13 +82,10 @@ pub(crate) fn draw8(
     let keys = [k0, pick(swapped, k2, k1), pick(swapped, k1, k2)].map(|k| _mm256_castsi256_ps(k));
     // The box's first and last samples, clamped to the tile.
     let r = t.rect;
-    let half = 1i32 << (SUBPIXEL_BITS - 1);
-    let first = |c| _mm256_srai_epi32::<8>(_mm256_add_epi32(c, s((1 << SUBPIXEL_BITS) - 1 - half)));
-    let last = |c| _mm256_srai_epi32::<8>(_mm256_sub_epi32(c, s(half)));
-    let i0 = _mm256_max_epi32(first(min_x), s(r.x0 as i32));
-    let i1 = _mm256_min_epi32(last(max_x), s(r.x1 as i32 - 1));
-    let j0 = _mm256_max_epi32(first(min_y), s(r.y0 as i32));
-    let j1 = _mm256_min_epi32(last(max_y), s(r.y1 as i32 - 1));
+    let i0 = _mm256_max_epi32(first_sample8(min_x), s(r.x0 as i32));
+    let i1 = _mm256_min_epi32(last_sample8(max_x), s(r.x1 as i32 - 1));
+    let j0 = _mm256_max_epi32(first_sample8(min_y), s(r.y0 as i32));
+    let j1 = _mm256_min_epi32(last_sample8(max_y), s(r.y1 as i32 - 1));
     let bw = _mm256_add_epi32(_mm256_sub_epi32(i1, i0), s(1));
     let bh = _mm256_add_epi32(_mm256_sub_epi32(j1, j0), s(1));
     let nonempty = _mm256_and_si256(_mm256_cmpgt_epi32(bw, zero), _mm256_cmpgt_epi32(bh, zero));
@@ -131,6 +112,7 @@ pub(crate) fn draw8(
     }
     // Edge k runs from vertex k to vertex k+1; its function at the box's first sample, its
     // steps right (di) and down (dj), and its fill-rule bias (0 on top and left edges).
+    let half = 1i32 << (SUBPIXEL_BITS - 1);
     let cx = _mm256_add_epi32(_mm256_slli_epi32::<8>(i0), s(half));
     let cy = _mm256_add_epi32(_mm256_slli_epi32::<8>(j0), s(half));
     let mut e = [zero; 3];
@@ -184,8 +166,8 @@ pub(crate) fn draw8(
     let mut at = [[0i32; 8]; STEPS];
     // As many steps as the largest box drawn in lanes holds (most boxes of a dense mesh hold
     // two to four samples).
-    // SAFETY (here and for the other `lanes_i`, `lanes_f`): this function runs with AVX2.
-    let steps = unsafe { lanes_i(_mm256_and_si256(count, in_lanes)) }
+    // SAFETY (here and for the other `lanes_i32`, `lanes_f`): this function runs with AVX2.
+    let steps = unsafe { lanes_i32(_mm256_and_si256(count, in_lanes)) }
         .into_iter()
         .max()
         .unwrap_or(0) as usize;
@@ -207,7 +189,7 @@ pub(crate) fn draw8(
         };
         u[step] = unsafe { lanes_f(weight(eu, bu, su)) };
         v[step] = unsafe { lanes_f(weight(ev, bv, sv)) };
-        at[step] = unsafe { lanes_i(idx) };
+        at[step] = unsafe { lanes_i32(idx) };
         // The next sample: one right, or the next row's first where this one ends a row.
         let next = _mm256_add_epi32(col, s(1));
         let wraps = _mm256_cmpeq_epi32(next, bw);
@@ -217,7 +199,7 @@ pub(crate) fn draw8(
         }
         idx = _mm256_add_epi32(idx, pick(wraps, idx_wrap, s(1)));
     }
-    let inside_bits = unsafe { lanes_i(inside_bits) };
+    let inside_bits = unsafe { lanes_i32(inside_bits) };
     for (lane, &id) in ids.iter().enumerate().take(n) {
         let bit = 1u32 << lane;
         if in_lanes_bits & bit != 0 {
