@@ -16,8 +16,11 @@ pub const SUBPIXEL_BITS: u32 = 8;
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 /// Half a sample in fixed point: sample centres sit at `i·ONE + HALF`.
 const HALF: i64 = ONE / 2;
-/// Bounding boxes of at most this many samples take the small-triangle path.
-pub(crate) const SMALL_BOX: i64 = 6;
+/// Bounding boxes of at most this many samples take the small-triangle path (in lanes on AVX2:
+/// [`crate::raster8`]). Sixteen was measured best (boxes up to 6, 10, 12, 16, 20 samples: the
+/// sphere mesh of the benchmarks, whose triangles' boxes are mostly 2–6 samples a side, gains up
+/// to 20; the dense mesh loses past 16).
+pub(crate) const SMALL_BOX: i64 = 16;
 /// Offset that makes every guard-band coordinate positive before rounding, so that a plain
 /// truncating conversion rounds to nearest (`f64::round` is a library call on baseline x86).
 pub(crate) const ROUND_OFFSET: f64 = (1u64 << 40) as f64;
@@ -244,7 +247,7 @@ fn draw<const IDS: bool>(
         sv,
     };
     if (i1 - i0 + 1) * (j1 - j0 + 1) <= SMALL_BOX {
-        // Small triangles (most of a dense mesh) cover at most a few samples: test each one
+        // Small triangles (most of a finely tessellated mesh) cover few samples: test each one
         // directly, and weigh the keys by the edge functions (the barycentric coordinates
         // times the area) only where a sample is covered, skipping the depth-plane set-up.
         let width = (i1 - i0 + 1) as usize;
