@@ -24,6 +24,8 @@ use glam::Vec3;
 use phong_model::{Image, Limits, Progress, RenderError, RenderStats, Renderer, Scene};
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
+#[cfg(target_arch = "x86_64")]
+use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T1};
 
 /// One worker's tile buffers.
 #[derive(Debug, Default)]
@@ -364,6 +366,13 @@ fn draw_binned_avx2(data: &SceneData, geometry: &Geometry, t: usize, target: &mu
                 draw_clipped(data, chunk, e, target);
                 continue;
             }
+            // The shading pass reads the record of every triangle that wins a sample: a
+            // scattered read of a large array (40 bytes a triangle; 40 MB for a million), which
+            // stalled it. Fetched now (into L2: a tile's records outgrow L1), they are cached
+            // by the time the tile is shaded (dense_k1 27.5 → 26.0 ms, still camera).
+            let rec = data.tri_shade.as_ptr().wrapping_add(e as usize).cast::<i8>();
+            _mm_prefetch::<_MM_HINT_T1>(rec);
+            _mm_prefetch::<_MM_HINT_T1>(rec.wrapping_add(39));
             tris[n] = data.triangles[e as usize];
             ids[n] = data.id_of(Primitive::Triangle(e));
             n += 1;
