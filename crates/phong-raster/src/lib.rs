@@ -68,6 +68,7 @@ pub mod shading;
 pub mod shadow;
 pub mod simd;
 pub mod spec_floor;
+pub mod spot_cull;
 pub mod surface;
 pub mod surface8;
 #[cfg(all(test, target_arch = "x86_64"))]

@@ -18,14 +18,15 @@ use crate::shading::{resolve, shade_tile, Rows, ShadeContext, Visible};
 use crate::shadow::ShadowMaps;
 use crate::simd::Level;
 use crate::spec_floor::SpecFloors;
+use crate::spot_cull::cull_spots;
 use crate::tiles::TileGrid;
 use crate::view::View;
 use glam::Vec3;
 use phong_model::{Image, Limits, Progress, RenderError, RenderStats, Renderer, Scene};
 use rayon::prelude::*;
-use std::sync::{Arc, Mutex};
 #[cfg(target_arch = "x86_64")]
 use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T1};
+use std::sync::{Arc, Mutex};
 
 /// One worker's tile buffers.
 #[derive(Debug, Default)]
@@ -35,6 +36,8 @@ struct Scratch {
     bary: Vec<[f32; 2]>,
     colors: Vec<Vec3>,
     row: Vec<Vec3>,
+    /// The lights the tile skips ([`crate::spot_cull`]).
+    skip: Vec<bool>,
 }
 
 /// The real-time CPU rasterizer back end (`--backend raster`).
@@ -50,6 +53,11 @@ pub struct Rasterizer {
     floors: SpecFloors,
     scratch: Vec<Mutex<Scratch>>,
     stats: RenderStats,
+    /// Whether tiles skip the spot lights they lie outside of (off only to test that it
+    /// changes nothing).
+    spot_culling: bool,
+    /// How many tiles of the last frame skipped a light (for tests).
+    culled_tiles: std::sync::atomic::AtomicU32,
 }
 
 /// Limits that only refuse an empty image: the caller (the CLI) applies the real ones.
@@ -77,6 +85,8 @@ impl Rasterizer {
             floors: SpecFloors::default(),
             scratch: Vec::new(),
             stats: RenderStats::default(),
+            spot_culling: true,
+            culled_tiles: Default::default(),
         };
         r.stats.build_ms = start.elapsed().as_secs_f64() * 1e3;
         Ok(r)
@@ -250,6 +260,9 @@ impl Renderer for Rasterizer {
         };
         let (geometry, analytic, scratch, level) =
             (&self.geometry, &self.analytic, &self.scratch, self.level);
+        let (spot_culling, triangles) = (self.spot_culling, self.data.triangles.len() as u32);
+        let culled_tiles = &self.culled_tiles;
+        culled_tiles.store(0, std::sync::atomic::Ordering::Relaxed);
         progress.start(tiles.count() as u64);
         (0..tiles.count()).into_par_iter().for_each(|t| {
             let slot = rayon::current_thread_index().unwrap_or(0) % scratch.len();
@@ -276,6 +289,22 @@ impl Renderer for Rasterizer {
                 keys: &sc.depth[..n],
                 bary: &sc.bary[..n],
             };
+            let skip = if spot_culling {
+                cull_spots(
+                    &scene.lights,
+                    &view,
+                    rect,
+                    visible.ids,
+                    visible.keys,
+                    triangles,
+                    &mut sc.skip,
+                )
+            } else {
+                &[]
+            };
+            if !skip.is_empty() {
+                culled_tiles.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            }
             if grid.a == 1 && grid.b == 1 {
                 // One sample per pixel: shade straight into the image (nothing to resolve).
                 let mut rows = TileRows {
@@ -283,10 +312,10 @@ impl Renderer for Rasterizer {
                     x: rect.x0,
                     y: rect.y0,
                 };
-                shade_tile(level, &ctx, rect, &visible, &mut rows);
+                shade_tile(level, &ctx, rect, &visible, skip, &mut rows);
             } else {
                 sc.colors.resize(tile_samples, Vec3::ZERO);
-                shade_tile(level, &ctx, rect, &visible, &mut sc.colors[..n]);
+                shade_tile(level, &ctx, rect, &visible, skip, &mut sc.colors[..n]);
                 resolve(grid, rect, &sc.colors[..n], &mut sc.row, &mut |x, y, px| {
                     // SAFETY: tile `t` writes only its own pixels, and each tile runs once.
                     unsafe { writer.write_row(x, y, px) }
@@ -370,7 +399,11 @@ fn draw_binned_avx2(data: &SceneData, geometry: &Geometry, t: usize, target: &mu
             // scattered read of a large array (40 bytes a triangle; 40 MB for a million), which
             // stalled it. Fetched now (into L2: a tile's records outgrow L1), they are cached
             // by the time the tile is shaded (dense_k1 27.5 → 26.0 ms, still camera).
-            let rec = data.tri_shade.as_ptr().wrapping_add(e as usize).cast::<i8>();
+            let rec = data
+                .tri_shade
+                .as_ptr()
+                .wrapping_add(e as usize)
+                .cast::<i8>();
             _mm_prefetch::<_MM_HINT_T1>(rec);
             _mm_prefetch::<_MM_HINT_T1>(rec.wrapping_add(39));
             tris[n] = data.triangles[e as usize];
@@ -386,5 +419,159 @@ fn draw_binned_avx2(data: &SceneData, geometry: &Geometry, t: usize, target: &mu
         // The lanes past `n` hold earlier triangles' indices or zeros (vertex 0 exists: a
         // triangle was binned): valid, and not drawn.
         crate::raster8::draw8(&tris, &ids, n, verts, target);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use phong_model::{
+        Attenuation, Camera, Light, Material, Mesh, Object, OutputTransform, PointLight, SpotCone,
+        SpotLight,
+    };
+
+    /// A hilly grid mesh lit by narrow and wide spot lights (and a point light), seen at a
+    /// slant so that tiles span a range of depths.
+    fn spot_scene() -> Scene {
+        let mut s = Scene {
+            camera: Camera {
+                eye: Vec3::new(0.0, 6.0, 9.0),
+                target: Vec3::new(0.0, 0.0, -1.0),
+                up: Vec3::Y,
+                fov: 50f32.to_radians(),
+            },
+            ..Scene::default()
+        };
+        s.settings.width = 160;
+        s.settings.height = 120;
+        s.settings.shadows = Some(false);
+        s.settings.output = OutputTransform::Linear;
+        s.materials.push(Material {
+            specular: Vec3::splat(0.6),
+            shininess: 24.0,
+            ..Material::default()
+        });
+        let n = 60;
+        let mut m = Mesh {
+            name: "hills".into(),
+            ..Mesh::default()
+        };
+        for j in 0..=n {
+            for i in 0..=n {
+                let (x, z) = (
+                    i as f32 / n as f32 * 16.0 - 8.0,
+                    j as f32 / n as f32 * 16.0 - 10.0,
+                );
+                let y = 0.4 * (0.9 * x).sin() * (0.7 * z).cos();
+                let (dx, dz) = (
+                    0.36 * (0.9 * x).cos() * (0.7 * z).cos(),
+                    -0.28 * (0.9 * x).sin() * (0.7 * z).sin(),
+                );
+                m.positions.push(Vec3::new(x, y, z));
+                m.normals.push(Vec3::new(-dx, 1.0, -dz).normalize());
+            }
+        }
+        let row = n + 1;
+        for j in 0..n {
+            for i in 0..n {
+                let a = j * row + i;
+                m.triangles.push([a, a + row, a + 1]);
+                m.triangles.push([a + 1, a + row, a + row + 1]);
+            }
+        }
+        m.triangle_materials = vec![0; m.triangles.len()];
+        s.objects.push(Object::Mesh(Arc::new(m)));
+        let spot = |position: Vec3, target: Vec3, degrees: f32, soft: bool| {
+            let mut cone = SpotCone::new(degrees.to_radians());
+            if soft {
+                cone.cos_inner = Some((0.6 * degrees).to_radians().cos());
+                cone.exponent = 2.0;
+            }
+            Light::Spot(SpotLight {
+                position,
+                direction: (target - position).normalize(),
+                diffuse: Vec3::new(0.9, 0.8, 0.6),
+                specular: Vec3::splat(0.7),
+                ambient: Vec3::splat(0.02),
+                attenuation: Attenuation {
+                    coefficients: [1.0, 0.02, 0.01],
+                    range: None,
+                },
+                cone,
+            })
+        };
+        s.lights = vec![
+            spot(
+                Vec3::new(-3.0, 4.0, -2.0),
+                Vec3::new(-3.5, 0.0, -3.0),
+                12.0,
+                false,
+            ),
+            spot(
+                Vec3::new(2.0, 5.0, 1.0),
+                Vec3::new(2.5, 0.0, 0.0),
+                25.0,
+                true,
+            ),
+            spot(
+                Vec3::new(0.0, 2.0, -6.0),
+                Vec3::new(0.0, 0.0, -9.0),
+                6.0,
+                false,
+            ),
+            Light::Point(PointLight::new(Vec3::new(1.0, 3.0, 4.0))),
+        ];
+        s
+    }
+
+    /// Samples per pixel side.
+    fn grid_side(samples: u32) -> u32 {
+        (samples as f32).sqrt() as u32
+    }
+
+    /// Skipping the spot lights a tile lies outside of changes no bit of the image, and some
+    /// tiles do skip some (the scene's cones are narrow enough), with 1×1 and 2×2 samples.
+    #[test]
+    fn spot_culling_changes_nothing() {
+        for samples in [1, 4] {
+            let mut scene = spot_scene();
+            scene.settings.samples = samples;
+            let scene = Arc::new(scene);
+            let mut images = Vec::new();
+            for culling in [true, false] {
+                let mut r = Rasterizer::new(scene.clone()).unwrap();
+                r.spot_culling = culling;
+                let mut image = Image::new(1, 1);
+                r.render_into(&mut image, &phong_model::NoProgress).unwrap();
+                images.push(image);
+            }
+            let bits = |im: &Image| -> Vec<u32> {
+                im.pixels
+                    .iter()
+                    .flat_map(|p| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()])
+                    .collect()
+            };
+            assert!(
+                bits(&images[0]) == bits(&images[1]),
+                "{samples} samples: images differ"
+            );
+            // Some light reaches some pixel (the image is not black).
+            assert!(images[0].pixels.iter().any(|p| p.x > 0.05));
+            // Culling happens (in the first, culling render of each grid).
+            let mut r = Rasterizer::new(scene.clone()).unwrap();
+            let mut image = Image::new(1, 1);
+            r.render_into(&mut image, &phong_model::NoProgress).unwrap();
+            let culled = r.culled_tiles.load(std::sync::atomic::Ordering::Relaxed);
+            let tiles = TileGrid::new(
+                160 * grid_side(samples),
+                120 * grid_side(samples),
+                SampleGrid::new(samples),
+            )
+            .count();
+            assert!(
+                culled > 0 && (culled as usize) < tiles,
+                "{culled} of {tiles} tiles skip a light"
+            );
+        }
     }
 }

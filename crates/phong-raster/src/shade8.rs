@@ -185,7 +185,7 @@ pub fn shade8<V: Lanes>(
     model: SpecularModel,
     visible: &mut impl Visibility<V>,
 ) -> V3<V> {
-    shade8_masked(g, m, lights, model, &TermMask::ALL, &[], visible)
+    shade8_masked(g, m, lights, model, &TermMask::ALL, &[], &[], visible)
 }
 
 /// [`shade8`] keeping only the terms of `mask` (the twin of [`phong_model::shade_masked`]):
@@ -196,6 +196,11 @@ pub fn shade8<V: Lanes>(
 /// sixteen points' material cannot have a specular term above [`crate::spec_floor::NEGLIGIBLE`]:
 /// where every lane's `r·v` (or `n·h`) is at or below it, the power is skipped and the term is
 /// 0 — a difference below `2⁻³²` per light.
+///
+/// `skip` is empty or holds, per light, whether to skip it: spot lights whose cone every
+/// point lies outside of ([`crate::spot_cull`]), which add nothing (the same bits as testing
+/// the cone).
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub fn shade8_masked<V: Lanes>(
     g: &Geom8<V>,
@@ -204,6 +209,7 @@ pub fn shade8_masked<V: Lanes>(
     model: SpecularModel,
     mask: &TermMask,
     floors: &[f32],
+    skip: &[bool],
     visible: &mut impl Visibility<V>,
 ) -> V3<V> {
     let zero = V::splat(0.0);
@@ -229,7 +235,7 @@ pub fn shade8_masked<V: Lanes>(
     let mut diffuse = black;
     let mut specular = black;
     for (j, light) in lights.iter().enumerate() {
-        if !mask.keeps_light(j) {
+        if !mask.keeps_light(j) || skip.get(j) == Some(&true) {
             continue;
         }
         // `n·l` and `l·v`, for point and spot lights from the unnormalized `p → light` vector

@@ -49,12 +49,14 @@ pub struct Visible<'a> {
     pub bary: &'a [[f32; 2]],
 }
 
-/// Shades the samples of `rect` that `vis` describes into `out` (row-major over the rectangle).
+/// Shades the samples of `rect` that `vis` describes into `out` (row-major over the rectangle),
+/// skipping the lights `skip` flags (empty: none; see [`crate::spot_cull`]).
 pub fn shade_tile(
     level: Level,
     ctx: &ShadeContext,
     rect: TileRect,
     vis: &Visible,
+    skip: &[bool],
     out: &mut (impl Rows + ?Sized),
 ) {
     // `Level` is public, so a caller could ask for AVX2 on a CPU without it: check again (the
@@ -62,11 +64,11 @@ pub fn shade_tile(
     #[cfg(target_arch = "x86_64")]
     if level == Level::Avx2 && Level::detect() == Level::Avx2 {
         // SAFETY: AVX2 and FMA were just detected.
-        unsafe { shade_tile_avx2(ctx, rect, vis, out) };
+        unsafe { shade_tile_avx2(ctx, rect, vis, skip, out) };
         return;
     }
     let _ = level;
-    shade_tile_lanes::<Portable>(ctx, rect, vis, out)
+    shade_tile_lanes::<Portable>(ctx, rect, vis, skip, out)
 }
 
 /// [`shade_tile_lanes`] compiled for AVX2+FMA.
@@ -79,9 +81,10 @@ unsafe fn shade_tile_avx2(
     ctx: &ShadeContext,
     rect: TileRect,
     vis: &Visible,
+    skip: &[bool],
     out: &mut (impl Rows + ?Sized),
 ) {
-    shade_tile_lanes::<crate::simd::avx2::Avx>(ctx, rect, vis, out)
+    shade_tile_lanes::<crate::simd::avx2::Avx>(ctx, rect, vis, skip, out)
 }
 
 /// Where a tile's shaded samples go, row by row: a tile-sized buffer (`[Vec3]`, row-major
@@ -103,6 +106,7 @@ fn shade_tile_lanes<V: Lanes>(
     ctx: &ShadeContext,
     rect: TileRect,
     vis: &Visible,
+    skip: &[bool],
     out: &mut (impl Rows + ?Sized),
 ) {
     let w = rect.width() as usize;
@@ -154,7 +158,7 @@ fn shade_tile_lanes<V: Lanes>(
                         (slow.geom, slow.mat, slow.material, partial)
                     }
                 };
-            let c = light8(ctx, &geom, &mat, material);
+            let c = light8(ctx, &geom, &mat, material, skip);
             let Some((lit, fixed)) = partial else {
                 store8(c, row);
                 continue;
@@ -171,13 +175,15 @@ fn shade_tile_lanes<V: Lanes>(
     }
 }
 
-/// The lit colour of sixteen points of material `material` (when they share one).
+/// The lit colour of sixteen points of material `material` (when they share one), without the
+/// lights `skip` flags.
 #[inline(always)]
 fn light8<V: Lanes>(
     ctx: &ShadeContext,
     geom: &Geom8<V>,
     mat: &Mat8<V>,
     material: Option<u32>,
+    skip: &[bool],
 ) -> V3<V> {
     let scene = &ctx.data.scene;
     let (lights, model) = (&scene.lights, scene.settings.specular);
@@ -195,6 +201,7 @@ fn light8<V: Lanes>(
             model,
             &TermMask::ALL,
             floors,
+            skip,
             &mut Unshadowed,
         ),
         (None, false) => shade8_masked::<V>(
@@ -204,6 +211,7 @@ fn light8<V: Lanes>(
             model,
             &ctx.terms,
             floors,
+            skip,
             &mut Unshadowed,
         ),
         (Some(sh), _) => shade8_masked::<V>(
@@ -213,6 +221,7 @@ fn light8<V: Lanes>(
             model,
             &ctx.terms,
             floors,
+            skip,
             &mut ShadowLanes { maps: sh, geom },
         ),
     }

@@ -109,8 +109,9 @@ fn worst(model: SpecularModel) -> (f64, usize) {
         );
         let one = &mut |_, _: &_, _: &_, _| Portable::splat(1.0);
         let mask = TermMask::ALL;
-        let exact = shade8_masked::<Portable>(&g, &mat, &lights, model, &mask, &[], one);
-        let floored = shade8_masked::<Portable>(&g, &mat, &lights, model, &mask, table.of(0), one);
+        let exact = shade8_masked::<Portable>(&g, &mat, &lights, model, &mask, &[], &[], one);
+        let floored =
+            shade8_masked::<Portable>(&g, &mat, &lights, model, &mask, table.of(0), &[], one);
         let (e, f) = (
             [exact.x, exact.y, exact.z],
             [floored.x, floored.y, floored.z],
