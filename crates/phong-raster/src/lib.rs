@@ -71,7 +71,7 @@ pub mod spec_floor;
 pub mod spot_cull;
 pub mod surface;
 pub mod surface8;
-#[cfg(all(test, target_arch = "x86_64"))]
+#[cfg(test)]
 mod test_rng;
 pub mod tiles;
 pub mod view;

@@ -10,8 +10,8 @@
 //! the visibility pass. The lanes compute the scalar path's bits exactly — integers that fit
 //! `i32` (the triangles taken here are under 64 samples across), and the same `f32` operations
 //! in the same order (no fused multiply-adds) — and every other triangle (a larger box, a long
-//! thin one) is drawn by [`draw_with_ids`] in its turn (without AVX2 the rasterizer draws them all so). `tests` compares the two
-//! buffer for buffer.
+//! thin one) is drawn by [`draw_with_ids`] in its turn (without AVX2 the rasterizer draws them
+//! all so). `tests` compares the two buffer for buffer.
 
 use crate::geometry8::{corner, extent8, first_sample8, lanes_i32, last_sample8, Extent8};
 use crate::raster::{draw_with_ids, ScreenVertex, TileTarget, SMALL_BOX, SUBPIXEL_BITS};

@@ -291,6 +291,7 @@ impl Renderer for Rasterizer {
             };
             let skip = if spot_culling {
                 cull_spots(
+                    level,
                     &scene.lights,
                     &view,
                     rect,
@@ -524,11 +525,6 @@ mod tests {
         s
     }
 
-    /// Samples per pixel side.
-    fn grid_side(samples: u32) -> u32 {
-        (samples as f32).sqrt() as u32
-    }
-
     /// Skipping the spot lights a tile lies outside of changes no bit of the image, and some
     /// tiles do skip some (the scene's cones are narrow enough), with 1×1 and 2×2 samples.
     #[test]
@@ -537,14 +533,15 @@ mod tests {
             let mut scene = spot_scene();
             scene.settings.samples = samples;
             let scene = Arc::new(scene);
-            let mut images = Vec::new();
+            let mut runs = Vec::new();
             for culling in [true, false] {
                 let mut r = Rasterizer::new(scene.clone()).unwrap();
                 r.spot_culling = culling;
                 let mut image = Image::new(1, 1);
                 r.render_into(&mut image, &phong_model::NoProgress).unwrap();
-                images.push(image);
+                runs.push((r, image));
             }
+            let images = [&runs[0].1, &runs[1].1];
             let bits = |im: &Image| -> Vec<u32> {
                 im.pixels
                     .iter()
@@ -552,22 +549,18 @@ mod tests {
                     .collect()
             };
             assert!(
-                bits(&images[0]) == bits(&images[1]),
+                bits(images[0]) == bits(images[1]),
                 "{samples} samples: images differ"
             );
             // Some light reaches some pixel (the image is not black).
             assert!(images[0].pixels.iter().any(|p| p.x > 0.05));
-            // Culling happens (in the first, culling render of each grid).
-            let mut r = Rasterizer::new(scene.clone()).unwrap();
-            let mut image = Image::new(1, 1);
-            r.render_into(&mut image, &phong_model::NoProgress).unwrap();
-            let culled = r.culled_tiles.load(std::sync::atomic::Ordering::Relaxed);
-            let tiles = TileGrid::new(
-                160 * grid_side(samples),
-                120 * grid_side(samples),
-                SampleGrid::new(samples),
-            )
-            .count();
+            // Culling happens (in the culling render).
+            let culled = runs[0]
+                .0
+                .culled_tiles
+                .load(std::sync::atomic::Ordering::Relaxed);
+            let grid = SampleGrid::new(samples);
+            let tiles = TileGrid::new(160 * grid.a, 120 * grid.b, grid).count();
             assert!(
                 culled > 0 && (culled as usize) < tiles,
                 "{culled} of {tiles} tiles skip a light"

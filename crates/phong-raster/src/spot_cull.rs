@@ -13,6 +13,7 @@
 //! planes' points come from intersecting the ray, and a plane's key stepped in `f32` near its
 //! horizon can be far from its true `1/t`.
 
+use crate::simd::Level;
 use crate::tiles::TileRect;
 use crate::view::View;
 use glam::DVec3;
@@ -27,7 +28,10 @@ const COS_MARGIN: f64 = 1e-4;
 /// outside of, given its samples' ids and depth keys (row-major over the rectangle) and the
 /// number of triangle ids (`1..=triangles`); clears it (skips nothing) where the tile shows
 /// anything else or nothing at all. Returns `skip` as a slice, empty when nothing is skipped.
+/// `level` is the rasterizer's SIMD level (the key range is found in lanes on AVX2).
+#[allow(clippy::too_many_arguments)]
 pub fn cull_spots<'a>(
+    level: Level,
     lights: &[Light],
     view: &View,
     rect: TileRect,
@@ -40,7 +44,7 @@ pub fn cull_spots<'a>(
     if !lights.iter().any(|l| matches!(l, Light::Spot(_))) {
         return skip;
     }
-    let (lo, hi, top) = key_range(ids, keys);
+    let (lo, hi, top) = key_range(level, ids, keys);
     let finite = lo > 0.0 && hi.is_finite();
     if top == 0 || top > triangles || !finite {
         return skip;
@@ -90,15 +94,18 @@ pub fn cull_spots<'a>(
 
 /// The tile's key range over the samples that show something (a key above 0: an empty sample
 /// keeps the cleared 0, and nothing drawn has a key at or below it), and its largest id (above
-/// the triangles': a sphere or a plane): `(lo, hi, top)`. On AVX2 where the CPU has it (this
-/// runs for every tile).
-fn key_range(ids: &[u32], keys: &[f32]) -> (f32, f32, u32) {
+/// the triangles': a sphere or a plane): `(lo, hi, top)`. In AVX2 lanes at [`Level::Avx2`]
+/// (this runs for every tile).
+fn key_range(level: Level, ids: &[u32], keys: &[f32]) -> (f32, f32, u32) {
+    // `Level` is public, so a caller could ask for AVX2 on a CPU without it: check again (the
+    // detection is cached), as `shade_tile` does.
     #[cfg(target_arch = "x86_64")]
-    if crate::simd::Level::detect() == crate::simd::Level::Avx2 {
+    if level == Level::Avx2 && Level::detect() == Level::Avx2 {
         // SAFETY: AVX2 was detected.
         return unsafe { key_range_avx2(ids, keys) };
     }
-    key_range_lanes(ids, keys)
+    let _ = level;
+    key_range_scalar(ids, keys)
 }
 
 /// [`key_range`] eight samples at a time.
@@ -133,7 +140,7 @@ unsafe fn key_range_avx2(ids: &[u32], keys: &[f32]) -> (f32, f32, u32) {
         _mm256_storeu_ps(hi8.as_mut_ptr(), hi);
         _mm256_storeu_si256(top8.as_mut_ptr().cast(), top);
     }
-    let (rlo, rhi, rtop) = key_range_lanes(&ids[n..], &keys[n..]);
+    let (rlo, rhi, rtop) = key_range_scalar(&ids[n..], &keys[n..]);
     (
         lo8.into_iter().fold(rlo, f32::min),
         hi8.into_iter().fold(rhi, f32::max),
@@ -142,7 +149,7 @@ unsafe fn key_range_avx2(ids: &[u32], keys: &[f32]) -> (f32, f32, u32) {
 }
 
 /// [`key_range`] one sample at a time.
-fn key_range_lanes(ids: &[u32], keys: &[f32]) -> (f32, f32, u32) {
+fn key_range_scalar(ids: &[u32], keys: &[f32]) -> (f32, f32, u32) {
     let (mut lo, mut hi, mut top) = (f32::INFINITY, 0.0f32, 0u32);
     for (&id, &key) in ids.iter().zip(keys) {
         if key > 0.0 {

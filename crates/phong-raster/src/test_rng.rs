@@ -1,5 +1,6 @@
-//! A small deterministic generator (xorshift) for the unit tests of the SIMD kernels, which
-//! need integers (the integration tests' `common::rng` is not reachable from a unit test).
+//! A small deterministic generator (xorshift) for the unit tests of the SIMD kernels and of
+//! [`crate::spot_cull`] (the integration tests' `common::rng` is not reachable from a unit
+//! test).
 
 /// Xorshift64 state; any non-zero seed.
 pub struct Rng(pub u64);
