@@ -369,8 +369,6 @@ unsafe fn scale_pow2_8(x: __m256, n: __m256) -> __m256 {
     }
 }
 
-/// Eight `(x, y)` pairs at `p` (16 floats) as the vectors of their `x` and their `y`.
-///
 /// Ten words of eight records as eight lanes each: words 0–7 of every record in one load, an
 /// 8×8 transpose, and words 8 and 9 from one 8-byte load per record.
 ///
@@ -422,6 +420,8 @@ unsafe fn transpose10_8(rows: &[&[u32; 10]; HALF]) -> [__m256; 10] {
     }
 }
 
+/// Eight `(x, y)` pairs at `p` (16 floats) as the vectors of their `x` and their `y`.
+///
 /// # Safety
 /// The CPU must support AVX2 and `p` must be readable for 16 floats.
 #[inline(always)]
