@@ -4,21 +4,23 @@
 //! end and on the other in the other).
 //!
 //! Scenes: golden scenes without mirrors or glass (shadows off), the Phong-shaded example mesh,
-//! the Cornell box from the shared assets (skipped with a message where they are absent), and any
-//! scene files listed in `PHONG_AGREE_SCENES` (separated by `:`), e.g. the shared bench scenes.
+//! the Cornell box and five other models from the shared assets (skipped with a message where
+//! they are absent), and any scene files listed in `PHONG_AGREE_SCENES` (separated by `:`), e.g.
+//! the shared bench scenes.
 
 mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn render(scene: &Path, backend: &str, out: &Path) -> image::RgbImage {
+fn render(scene: &Path, backend: &str, out: &Path, extra: &[&str]) -> image::RgbImage {
     let o = Command::new(env!("CARGO_BIN_EXE_phong"))
         .arg("render")
         .arg(scene)
         .arg("-o")
         .arg(out)
         .args(["--backend", backend, "--shadows", "off", "--quiet"])
+        .args(extra)
         .output()
         .expect("run phong");
     assert!(
@@ -31,9 +33,14 @@ fn render(scene: &Path, backend: &str, out: &Path) -> image::RgbImage {
 }
 
 fn agree(scene: &Path) {
+    agree_with(scene, &[]);
+}
+
+/// [`agree`] with extra `phong render` options (a smaller image).
+fn agree_with(scene: &Path, extra: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
-    let t = render(scene, "trace", &dir.path().join("trace.png"));
-    let r = render(scene, "raster", &dir.path().join("raster.png"));
+    let t = render(scene, "trace", &dir.path().join("trace.png"), extra);
+    let r = render(scene, "raster", &dir.path().join("raster.png"), extra);
     common::assert_agreement(&scene.display().to_string(), common::agreement(&t, &r));
 }
 
@@ -64,6 +71,30 @@ fn cornell_box() {
         return;
     }
     agree(&p);
+}
+
+/// Models made by others, loaded with their default rig at 320×240: glTF with an embedded
+/// texture, glTF meshes with smooth and faceted parts, an OBJ subdivision torus and an OBJ with
+/// `w` components (the lowest agreement of a sweep of every loadable shared asset, apart from
+/// the single-triangle files, was vehicle_example's 99.82 %). Skipped where the assets are
+/// absent.
+#[test]
+fn shared_assets() {
+    let assets = workspace().join("../shared/assets");
+    for name in [
+        "khronos-gltf-samples/BoxTextured/glTF-Embedded/BoxTextured.gltf",
+        "openmaterial-validation/objects/teapot_gold.gltf",
+        "openmaterial-validation/objects/vehicle_example.gltf",
+        "tinyobjloader-models/catmark_torus_creases0.obj",
+        "tinyobjloader-models/cube-vertex-w-component.obj",
+    ] {
+        let p = assets.join(name);
+        if !p.exists() {
+            println!("skipped: {} is absent", p.display());
+            continue;
+        }
+        agree_with(&p, &["--width", "320", "--height", "240"]);
+    }
 }
 
 /// Extra scenes from `PHONG_AGREE_SCENES`, for the big bench scenes that are not in the repo.
