@@ -73,9 +73,8 @@ fn cornell_box() {
     agree(&p);
 }
 
-/// Models made by others, loaded with their default rig at 320×240: glTF with an embedded
-/// texture, glTF meshes with smooth and faceted parts, an OBJ subdivision torus and an OBJ with
-/// `w` components (the lowest agreement of a sweep of every loadable shared asset, apart from
+/// Models made by others, loaded with their default rig at 320×240: a glTF box with an
+/// embedded texture, two glTF meshes, an OBJ subdivision torus and an OBJ with `w` components (the lowest agreement of a sweep of every loadable shared asset, apart from
 /// the single-triangle files, was vehicle_example's 99.82 %). Skipped where the assets are
 /// absent.
 #[test]
