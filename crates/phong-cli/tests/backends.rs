@@ -4,9 +4,9 @@
 //! end and on the other in the other).
 //!
 //! Scenes: golden scenes without mirrors or glass (shadows off), the Phong-shaded example mesh,
-//! the Cornell box and five other models from the shared assets (skipped with a message where
-//! they are absent), and any scene files listed in `PHONG_AGREE_SCENES` (separated by `:`), e.g.
-//! the shared bench scenes.
+//! a cube clipped beside the eye (`tests/agree/`), the Cornell box and five other models from
+//! the shared assets (skipped with a message where they are absent), and any scene files listed
+//! in `PHONG_AGREE_SCENES` (separated by `:`), e.g. the shared bench scenes.
 
 mod common;
 
@@ -71,6 +71,14 @@ fn cornell_box() {
         return;
     }
     agree(&p);
+}
+
+/// A cube whose corner lies just behind the eye, in front of a mesh sphere (`tests/agree/`):
+/// the faces clipped at the near plane reach the guard band with huge depth keys, and must still
+/// lose the depth test where the sphere is nearer.
+#[test]
+fn clipped_faces_beside_the_eye() {
+    agree(&common::tests_dir("agree").join("corner_behind_eye.toml"));
 }
 
 /// Models made by others, loaded with their default rig at 320×240: a glTF box with an

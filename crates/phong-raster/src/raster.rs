@@ -427,26 +427,31 @@ impl DepthPlane {
         i0: i64,
         j0: i64,
     ) -> DepthPlane {
-        let scale = 1.0 / ONE as f32;
+        // In `f64`: a clipped piece can reach the guard band (2¹⁹ samples away) with the huge
+        // key of a point just in front of the eye, and evaluated on screen, where the key is
+        // small, its large terms cancel — in `f32` by up to a percent of the key (enough for a
+        // face to win the depth test against what lies just in front of it).
+        let scale = 1.0 / ONE as f64;
         let (x1, y1) = (
-            (xs[1] - xs[0]) as f32 * scale,
-            (ys[1] - ys[0]) as f32 * scale,
+            (xs[1] - xs[0]) as f64 * scale,
+            (ys[1] - ys[0]) as f64 * scale,
         );
         let (x2, y2) = (
-            (xs[2] - xs[0]) as f32 * scale,
-            (ys[2] - ys[0]) as f32 * scale,
+            (xs[2] - xs[0]) as f64 * scale,
+            (ys[2] - ys[0]) as f64 * scale,
         );
-        let (k0, k1, k2) = (v[0].key, v[1].key - v[0].key, v[2].key - v[0].key);
+        let k0 = v[0].key as f64;
+        let (k1, k2) = (v[1].key as f64 - k0, v[2].key as f64 - k0);
         // `area` is in fixed² units; the gradient wants samples².
-        let inv_det = (ONE * ONE) as f32 / area as f32;
+        let inv_det = (ONE * ONE) as f64 / area as f64;
         let kx = (k1 * y2 - k2 * y1) * inv_det;
         let ky = (k2 * x1 - k1 * x2) * inv_det;
-        let px = ((i0 * ONE + HALF) - xs[0]) as f32 * scale;
-        let py = ((j0 * ONE + HALF) - ys[0]) as f32 * scale;
+        let px = ((i0 * ONE + HALF) - xs[0]) as f64 * scale;
+        let py = ((j0 * ONE + HALF) - ys[0]) as f64 * scale;
         DepthPlane {
-            base: k0 + kx * px + ky * py,
-            di: kx,
-            dj: ky,
+            base: (k0 + kx * px + ky * py) as f32,
+            di: kx as f32,
+            dj: ky as f32,
         }
     }
 }
