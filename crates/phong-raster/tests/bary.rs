@@ -2,8 +2,9 @@
 //! the triangle that won it (times the depth key), in the triangle's own vertex order, so the
 //! shading pass needs no ray intersection.
 
-use phong_raster::raster::{draw_triangle, ScreenVertex, TileTarget, NO_BARY};
-use phong_raster::tiles::TileRect;
+mod common;
+
+use phong_raster::raster::{ScreenVertex, NO_BARY};
 
 /// The tile side used here, in samples.
 const N: u32 = 16;
@@ -11,25 +12,11 @@ const N: u32 = 16;
 /// Draws `v` (exact or not) into a fresh `N × N` target and returns the weights at `(i, j)`
 /// (what the target holds divided by the depth key there).
 fn bary_at(v: [ScreenVertex; 3], exact: bool, i: u32, j: u32) -> [f32; 2] {
-    let rect = TileRect {
-        x0: 0,
-        y0: 0,
-        x1: N,
-        y1: N,
-    };
-    let len = (N * N) as usize;
-    let (mut depth, mut ids, mut bary) = (vec![0.0; len], vec![0; len], vec![[0.0; 2]; len]);
-    let mut target = TileTarget {
-        rect,
-        depth: &mut depth,
-        ids: &mut ids,
-        bary: &mut bary,
-    };
-    draw_triangle(&v, 1, false, exact, &mut target);
+    let d = common::target::draw_one(&v, exact, N);
     let k = (j * N + i) as usize;
-    assert_eq!(ids[k], 1, "sample ({i}, {j}) must be covered");
+    assert_eq!(d.ids[k], 1, "sample ({i}, {j}) must be covered");
     // The target holds the weights times the depth key.
-    bary[k].map(|b| b / depth[k])
+    d.bary[k].map(|b| b / d.depth[k])
 }
 
 /// Triangle (0,0), (8,0), (0,8) with keys (1/z) 1, 2, 4. At the centre (1.5, 1.5) of sample

@@ -6,8 +6,9 @@
 //! just behind the eye showed a sphere losing the depth test to the cube face in front of
 //! which it lay, by 1 % of the key).
 
-use phong_raster::raster::{draw_triangle, ScreenVertex, TileTarget};
-use phong_raster::tiles::TileRect;
+mod common;
+
+use phong_raster::raster::ScreenVertex;
 
 /// The tile side used here, in samples.
 const N: u32 = 32;
@@ -42,32 +43,18 @@ fn keys_of_a_piece_reaching_the_guard_band_are_exact() {
         vertex(40.0, -8.0),
         vertex(36.0, 44.0),
     ];
-    let rect = TileRect {
-        x0: 0,
-        y0: 0,
-        x1: N,
-        y1: N,
-    };
-    let len = (N * N) as usize;
-    let (mut depth, mut ids, mut bary) = (vec![0.0; len], vec![0; len], vec![[0.0; 2]; len]);
-    let mut target = TileTarget {
-        rect,
-        depth: &mut depth,
-        ids: &mut ids,
-        bary: &mut bary,
-    };
-    draw_triangle(&v, 1, false, false, &mut target);
+    let d = common::target::draw_one(&v, false, N);
     let mut covered = 0;
     let mut worst = 0.0f64;
     for j in 0..N {
         for i in 0..N {
             let k = (j * N + i) as usize;
-            if ids[k] != 1 {
+            if d.ids[k] != 1 {
                 continue;
             }
             covered += 1;
             let want = exact(&v, i, j);
-            worst = worst.max(((depth[k] as f64 - want) / want).abs());
+            worst = worst.max(((d.depth[k] as f64 - want) / want).abs());
         }
     }
     assert!(

@@ -4,6 +4,7 @@
 
 pub mod compare;
 pub mod rng;
+pub mod target;
 
 use phong_model::light::SpotCone;
 use phong_model::{
