@@ -82,9 +82,9 @@ fn clipped_faces_beside_the_eye() {
 }
 
 /// Models made by others, loaded with their default rig at 320×240: a glTF box with an
-/// embedded texture, two glTF meshes, an OBJ subdivision torus and an OBJ with `w` components (the lowest agreement of a sweep of every loadable shared asset, apart from
-/// the single-triangle files, was vehicle_example's 99.82 %). Skipped where the assets are
-/// absent.
+/// embedded texture, two glTF meshes, an OBJ subdivision torus and an OBJ with `w` components
+/// (the lowest agreement of a sweep of every loadable shared asset, apart from the
+/// single-triangle files, was vehicle_example's 99.82 %). Skipped where the assets are absent.
 #[test]
 fn shared_assets() {
     let assets = workspace().join("../shared/assets");

@@ -1,21 +1,21 @@
 //! Depth keys stay exact to `f32` rounding on the pieces that clipping makes. A triangle that
 //! passes beside or behind the eye is cut at the near plane, and the cut point, a tiny depth in
-//! front of the eye, projects to the guard band, far off screen, with a huge key (`1/z`). The
-//! key plane through such a vertex is evaluated at samples on screen, a million samples away,
-//! where the key is small: in `f32` the large terms cancel (a random scene with a cube corner
-//! just behind the eye showed a sphere losing the depth test to the cube face in front of
-//! which it lay, by 1 % of the key).
+//! front of the eye, projects to the guard band, far off screen, with a huge key (`1/z`). The key
+//! plane through such a vertex is evaluated at samples on screen, half a million samples away,
+//! where the key is small: in `f32` the large terms cancel (a random scene with a cube corner just
+//! behind the eye showed a sphere losing the depth test to the cube face in front of which it lay,
+//! by 1 % of the key).
 
 mod common;
 
-use phong_raster::raster::ScreenVertex;
+use phong_raster::raster::{ScreenVertex, SUBPIXEL_BITS};
 
 /// The tile side used here, in samples.
 const N: u32 = 32;
 
 /// The key plane `key = a·x + b·y + c` of a face seen steeply: 0.3 at the screen's corner,
-/// falling by 0.01 a sample to the right, so that 500,000 samples to the left (inside the
-/// guard band) it reaches 5,000 — the key of a point 1/5,000 of a unit in front of the eye.
+/// falling by 0.004 a sample to the right, so that 500,000 samples to the left (inside the
+/// guard band) it reaches 2,000 — the key of a point 1/2,000 of a unit in front of the eye.
 fn plane(x: f64, y: f64) -> f64 {
     0.3 - 0.004 * x - 0.0005 * y
 }
@@ -23,8 +23,9 @@ fn plane(x: f64, y: f64) -> f64 {
 /// The exact key at sample `(i, j)`'s centre of the plane through the three vertices as given
 /// (their `f32` keys), in `f64`.
 fn exact(v: &[ScreenVertex; 3], i: u32, j: u32) -> f64 {
-    // Positions are in 1/256 samples.
-    let p = v.map(|s| (s.x as f64 / 256.0, s.y as f64 / 256.0, s.key as f64));
+    // Positions are in fixed point, `SUBPIXEL_BITS` below the sample.
+    let unit = (1u32 << SUBPIXEL_BITS) as f64;
+    let p = v.map(|s| (s.x as f64 / unit, s.y as f64 / unit, s.key as f64));
     let (x, y) = (i as f64 + 0.5, j as f64 + 0.5);
     // Barycentric weights of (x, y), then the keys weighted by them.
     let det = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
@@ -61,6 +62,6 @@ fn keys_of_a_piece_reaching_the_guard_band_are_exact() {
         covered > 500,
         "the triangle covers most of the tile ({covered} samples)"
     );
-    // A few `f32` roundings of a key of about 0.2, not the 5,000 of the far vertex.
+    // A few `f32` roundings of a key of about 0.2, not the 2,000 of the far vertex.
     assert!(worst < 1e-6, "worst relative key error {worst:e}");
 }
