@@ -9,13 +9,13 @@ use thiserror::Error;
 
 /// A limit that a scene exceeds.
 #[derive(Clone, Debug, Error, PartialEq)]
-#[error("{what} is {value}, over the limit of {limit}: {hint}")]
+#[error("{what} is {value}, but the limit is {limit}: {hint}")]
 pub struct LimitError {
     /// What was measured (`"the resolution"`, `"samples per pixel"`…).
     pub what: String,
     /// The value asked for.
     pub value: String,
-    /// The limit.
+    /// The limit (`"at least 1×1"`, `"1 to 65536"`, `"32768 pixels a side"`…).
     pub limit: String,
     /// How to get under it or raise it.
     pub hint: String,

@@ -141,7 +141,7 @@ fn error_message_names_value_limit_and_hint() {
     let e = Limits::default().check_image(8, 8, 70_000).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "samples per pixel is 70000, over the limit of 1 to 65536: \
+        "samples per pixel is 70000, but the limit is 1 to 65536: \
          use fewer samples, or raise PHONG_MAX_SAMPLES"
     );
 }
