@@ -1,12 +1,17 @@
 //! Closed surfaces, found once per scene so their back faces can be culled although the scene
 //! calls them two-sided: a connected part of a mesh in which every directed edge `a→b` is
-//! matched by exactly one `b→a` is a closed, consistently oriented surface, and from outside it
-//! every ray that meets it enters through a front face before it can reach a back face. So
-//! while the eye is outside the part's bounding box (and the near plane cuts nothing of it),
-//! its back faces can never be the nearest surface: drawing them only costs time.
+//! matched by exactly one `b→a` is a closed, consistently oriented surface. Wound
+//! counter-clockwise seen from outside (its signed volume is positive), every ray from outside
+//! that meets it enters through a front face before it can reach a back face. So while the eye
+//! is outside the part's bounding box (and the near plane cuts nothing of it), its back faces
+//! can never be the nearest surface: drawing them only costs time. A part wound the other way
+//! (an exporter's clockwise convention: negative volume) or flat (volume about 0) shows its
+//! back faces from outside, and is not culled.
 //!
 //! Vertices are matched by index, so a surface whose loader split vertices along seams counts
-//! as open and keeps its back faces (conservative, never wrong).
+//! as open and keeps its back faces (conservative, never wrong). A closed part that passes
+//! through itself, or two shells of opposite windings joined at a vertex, could still show a
+//! back face first; the signed volume does not see that (no loader here makes such a mesh).
 
 use glam::Vec3;
 
@@ -86,8 +91,31 @@ pub fn components(positions: &[Vec3], triangles: &[[u32; 3]]) -> (Vec<u32>, Vec<
             comps[index[root] as usize].closed = false;
         }
     }
+    // Six times the signed volume of each part, `Σ a·(b × c)` over its triangles, taken about
+    // its box's centre (small terms, little cancellation), in `f64`.
+    let mut volume = vec![0f64; comps.len()];
+    for (t, &c) in triangles.iter().zip(&tri_comp) {
+        let comp = &comps[c as usize];
+        if !comp.closed {
+            continue;
+        }
+        let centre = (comp.lo + comp.hi) * 0.5;
+        let [a, b, c3] = t.map(|v| (positions[v as usize] - centre).as_dvec3());
+        volume[c as usize] += a.dot(b.cross(c3));
+    }
+    for (comp, v) in comps.iter_mut().zip(volume) {
+        // Outward winding encloses a positive volume; a flat part (a quad and its reverse)
+        // encloses none, up to rounding.
+        let side = (comp.hi - comp.lo).max_element() as f64;
+        comp.closed &= v > FLAT * side * side * side;
+    }
     (tri_comp, comps)
 }
+
+/// Six times the volume, over the cube of the box's longest side, below which a closed part
+/// counts as flat (and is not culled): far above the rounding of a flat part's sum, far below
+/// any solid's (a unit cube in its box gives 6).
+const FLAT: f64 = 1e-6;
 
 #[cfg(test)]
 mod tests {
@@ -111,6 +139,25 @@ mod tests {
         let p = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z];
         let tris = [[0, 1, 2], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
         let (_, comps) = components(&p, &tris);
+        assert!(!comps[0].closed);
+    }
+
+    /// The tetrahedron wound clockwise seen from outside (every face reversed) is closed and
+    /// consistent, but from outside its front faces are the far ones: it is not culled.
+    #[test]
+    fn inward_winding_is_not_culled() {
+        let p = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z];
+        let tris = [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]];
+        let (_, comps) = components(&p, &tris);
+        assert!(!comps[0].closed);
+    }
+
+    /// A triangle and the same triangle reversed match every edge but enclose nothing: not
+    /// culled.
+    #[test]
+    fn flat_double_sided_triangle_is_not_culled() {
+        let p = [Vec3::ZERO, Vec3::X, Vec3::Y];
+        let (_, comps) = components(&p, &[[0, 1, 2], [0, 2, 1]]);
         assert!(!comps[0].closed);
     }
 

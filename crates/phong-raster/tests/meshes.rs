@@ -191,12 +191,24 @@ fn inside_a_closed_mesh_nothing_is_culled() {
 /// Outside a closed box, culling its back faces changes nothing: it agrees with the tracer.
 #[test]
 fn outside_a_closed_mesh_matches_the_tracer() {
+    outside_closed_box_matches_the_tracer(false);
+}
+
+/// A closed box wound clockwise seen from outside (inside out) shows its near faces, as the
+/// tracer does: its back faces are the near ones, so they are not culled (they were, and the
+/// box showed its inside).
+#[test]
+fn inside_out_closed_mesh_matches_the_tracer() {
+    outside_closed_box_matches_the_tracer(true);
+}
+
+fn outside_closed_box_matches_the_tracer(inside_out: bool) {
     let mut s = common::spheres_scene(160, 120);
-    s.objects.push(Object::Mesh(Arc::new(common::closed_box(
-        Vec3::new(0.0, 0.5, 1.0),
-        0.4,
-        4,
-    ))));
+    let mut cube = common::closed_box(Vec3::new(0.0, 0.5, 1.0), 0.4, 4);
+    if inside_out {
+        cube.triangles.iter_mut().for_each(|t| t.swap(1, 2));
+    }
+    s.objects.push(Object::Mesh(Arc::new(cube)));
     let (a, b, tracer, scene) = common::compare::render_both(s);
     let r = common::compare::compare(
         &a,
