@@ -103,6 +103,24 @@ impl Rasterizer {
         self.shadows = None;
         Ok(())
     }
+
+    /// The SIMD level the visibility and shading passes run on: the best this CPU has, unless
+    /// [`Rasterizer::set_level`] chose another.
+    pub fn level(&self) -> Level {
+        self.level
+    }
+
+    /// Runs the visibility and shading passes on `level` from the next frame on — the
+    /// portable lanes on a CPU with AVX2, to compare the two paths on whole frames. A level
+    /// this CPU lacks falls back to [`Level::Portable`]. (The geometry stage keeps the best
+    /// level: its eight-lane steps compute the scalar bits exactly.)
+    pub fn set_level(&mut self, level: Level) {
+        self.level = if level == Level::detect() {
+            level
+        } else {
+            Level::Portable
+        };
+    }
 }
 
 /// What the geometry stage's output depends on besides the objects: the camera transform
@@ -350,7 +368,7 @@ fn draw_binned(
     #[cfg(target_arch = "x86_64")]
     if level == Level::Avx2 {
         // SAFETY: `Level::Avx2` is only detected where the CPU has AVX2 (and the rasterizer's
-        // level is the detected one).
+        // level is the detected one or, through `set_level`, portable).
         unsafe { draw_binned_avx2(data, geometry, t, target) };
         return;
     }
