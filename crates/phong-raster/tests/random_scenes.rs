@@ -320,6 +320,68 @@ fn random_scenes_agree_with_the_tracer() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// `scene` with every length multiplied by `k` (positions, radii, the camera, the lights'
+/// positions and ranges) and the attenuation's linear and quadratic terms divided by `k` and
+/// `k²`: in exact arithmetic the same image.
+fn scaled(mut s: Scene, k: f32) -> Scene {
+    s.camera.eye *= k;
+    s.camera.target *= k;
+    let att = |a: &mut Attenuation| {
+        a.coefficients[1] /= k;
+        a.coefficients[2] /= k * k;
+        a.range = a.range.map(|r| r * k);
+    };
+    for l in &mut s.lights {
+        match l {
+            Light::Point(p) => {
+                p.position *= k;
+                att(&mut p.attenuation);
+            }
+            Light::Spot(p) => {
+                p.position *= k;
+                att(&mut p.attenuation);
+            }
+            _ => {}
+        }
+    }
+    for o in &mut s.objects {
+        match o {
+            Object::Sphere(sp) => {
+                sp.center *= k;
+                sp.radius *= k;
+            }
+            Object::Plane(pl) => pl.point *= k,
+            Object::Mesh(m) => {
+                let mut mesh = (**m).clone();
+                mesh.positions.iter_mut().for_each(|p| *p *= k);
+                *m = Arc::new(mesh);
+            }
+        }
+    }
+    s
+}
+
+/// A quarter of the random scenes a thousand times smaller and a thousand times larger (the
+/// near plane and the depth keys follow the scene's size): still at least [`MIN_AGREEING`].
+#[test]
+fn scaled_random_scenes_agree_with_the_tracer() {
+    let mut failures = Vec::new();
+    for seed in 0..SCENES / 4 {
+        for k in [1e-3, 1e3] {
+            let (a, b, tracer, scene) = render_both(scaled(random_scene(seed), k));
+            let r = compare(&a, &b, &tracer, &scene, TOLERANCE, Edges::Objects);
+            if r.fraction() < MIN_AGREEING {
+                failures.push(format!(
+                    "scene {seed} scaled by {k}: {:.4} within {TOLERANCE}/255 (max diff {})",
+                    r.fraction(),
+                    r.max_diff
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
 fn render_with_threads(scene: &Arc<Scene>, threads: usize) -> Image {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
