@@ -2,7 +2,8 @@
 //! and drawn wide so that what a user may write is covered rather than what the other tests
 //! chose — one to four point, spot and directional lights (attenuation with and without a
 //! range, hard and soft cones, spot exponents, per-light ambient, coloured diffuse and specular),
-//! materials with shininess 0, fractional, whole and 500 and with emission, analytic spheres
+//! materials with shininess 0, fractional, whole and 500, with emission and with checkerboard
+//! diffuse maps (on surfaces with and without texture coordinates), analytic spheres
 //! and tilted planes, one-sided and two-sided, and meshes (smooth spheres, closed boxes, a ground
 //! quad) turned, scaled per axis and sometimes mirrored or wound inside out, seen from afar and
 //! from close by (near-plane clipping), at image sizes that leave partial tiles and groups, in
@@ -153,6 +154,13 @@ fn material(rng: &mut Rng, k: usize) -> Material {
         } else {
             Vec3::ZERO
         },
+        // A checkerboard on a quarter of them (on surfaces without texture coordinates too).
+        diffuse_map: chance(rng, 4).then(|| {
+            Arc::new(common::checker(
+                colour(rng, 0.0, 1.0),
+                colour(rng, 0.0, 1.0),
+            ))
+        }),
         ..Material::default()
     }
 }
