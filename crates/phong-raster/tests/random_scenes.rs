@@ -13,9 +13,9 @@
 //!
 //! Random scenes found two faults that the fixed scenes missed, and each fails this test when
 //! put back: depth keys of clipped pieces solved in `f32` (a box's corner just behind the eye
-//! beat the sphere in front of it; 5 of the 400 scenes under 99 %, the worst at 84.9 %) and the
-//! culling of closed meshes wound clockwise from outside (an inside-out box showed its inside;
-//! 61 scenes).
+//! beat the sphere in front of it: scene 27 at 76 % within the tolerance, and again scaled by
+//! 1000) and the culling of closed meshes wound clockwise from outside (an inside-out box
+//! showed its inside: 69 of the 400 scenes under 99 %).
 
 mod common;
 
