@@ -2,22 +2,13 @@
 
 mod common;
 
+use common::render_with_threads;
+
 use phong_model::{
     Image, Light, NoProgress, Object, RenderError, Renderer, Scene, ShadingMode, Vec3,
 };
 use phong_raster::Rasterizer;
 use std::sync::Arc;
-
-fn render_with_threads(scene: &Arc<Scene>, threads: usize) -> Image {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap();
-    pool.install(|| {
-        let mut r = Rasterizer::new(scene.clone()).unwrap();
-        r.render(&NoProgress).unwrap()
-    })
-}
 
 /// A scene that exercises every path: spheres, plane, a Gouraud mesh, shadows, 4 samples.
 fn busy_scene() -> Arc<Scene> {

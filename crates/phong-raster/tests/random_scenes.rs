@@ -20,12 +20,12 @@
 mod common;
 
 use common::compare::{compare, render_both, Edges};
+use common::render_with_threads;
 use common::rng::Rng;
 use phong_model::light::SpotCone;
 use phong_model::{
-    AmbientLight, Attenuation, Camera, DirectionalLight, Image, Light, Material, Mesh, NoProgress,
-    Object, OutputTransform, Plane, PointLight, Renderer, Scene, SpecularModel, Sphere, SpotLight,
-    Vec3,
+    AmbientLight, Attenuation, Camera, DirectionalLight, Light, Material, Mesh, NoProgress, Object,
+    OutputTransform, Plane, PointLight, Renderer, Scene, SpecularModel, Sphere, SpotLight, Vec3,
 };
 use phong_raster::simd::Level;
 use phong_raster::Rasterizer;
@@ -388,17 +388,6 @@ fn scaled_random_scenes_agree_with_the_tracer() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-}
-
-fn render_with_threads(scene: &Arc<Scene>, threads: usize) -> Image {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("pool");
-    pool.install(|| {
-        let mut r = Rasterizer::new(scene.clone()).expect("rasterizer");
-        r.render(&NoProgress).expect("render")
-    })
 }
 
 /// The same random scenes, some with 4 samples per pixel: one and three threads give the same

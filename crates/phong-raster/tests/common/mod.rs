@@ -13,6 +13,18 @@ use phong_model::{
 };
 use std::sync::Arc;
 
+/// `scene` rasterized on a pool of `threads` threads.
+pub fn render_with_threads(scene: &Arc<Scene>, threads: usize) -> phong_model::Image {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("thread pool");
+    pool.install(|| {
+        let mut r = phong_raster::Rasterizer::new(scene.clone()).expect("rasterizer");
+        phong_model::Renderer::render(&mut r, &phong_model::NoProgress).expect("render")
+    })
+}
+
 /// A UV sphere mesh of `slices × stacks` quads (poles as fans) with exact unit normals and
 /// texture coordinates, counter-clockwise seen from outside.
 pub fn uv_sphere(center: Vec3, radius: f32, slices: u32, stacks: u32, material: u32) -> Mesh {
