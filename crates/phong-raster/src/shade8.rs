@@ -1,5 +1,5 @@
 //! The SIMD twin of [`phong_model::shade()`]: the same formula on sixteen points at once, every
-//! light type, the lights summed in the same order.
+//! light type, the lights taken in the same order.
 //!
 //! ```text
 //! I = ke + Σ_ambient ka ⊙ La
@@ -172,8 +172,9 @@ fn attenuation<V: Lanes>(att: &Attenuation, d2: V, inv_d: V) -> V {
 /// lane, and read only in those lanes; `n` is the normal turned towards the viewer. Return
 /// `V::splat(1.0)` for local illumination.
 ///
-/// The sums run over lights in order, as the scalar code's do, but collect the light colours
-/// first and multiply by the material once (`kd ⊙ Σ w_j·Ld_j` for `Σ kd ⊙ w_j·Ld_j`), and
+/// The lights run in order, as the scalar code's do, but every term goes into one sum, from
+/// `ke` on, light by light (the scalar code sums each term over the lights, then adds the
+/// terms: the same sum regrouped), each as `(kd ⊙ Ld_j)·w_j` (for `kd ⊙ (Ld_j·w_j)`), and
 /// `r·v` is `2(n·l)(n·v) − l·v`, and for point and spot lights `n·l` and `l·v` are
 /// `(n·(x_L − p))/d` and `((x_L − p)·v)/d`: equal in exact arithmetic, different in the last
 /// bits.
@@ -231,9 +232,10 @@ pub fn shade8_masked<V: Lanes>(
     } else {
         None
     };
-    let mut ambient = black;
-    let mut diffuse = black;
-    let mut specular = black;
+    // One accumulator for every term (light j's `ka ⊙ La_j`, `kd ⊙ Ld_j` and `ks ⊙ Ls_j` are
+    // products of constants on a group of one material): three registers per eight lanes
+    // instead of nine, so the light loop spills less.
+    let mut acc = if mask.emission { m.ke } else { black };
     for (j, light) in lights.iter().enumerate() {
         if !mask.keeps_light(j) || skip.get(j) == Some(&true) {
             continue;
@@ -246,7 +248,9 @@ pub fn shade8_masked<V: Lanes>(
         // formed where it is used: local illumination with Phong's `r·v` never needs it.
         let (to, inv, factor, n_dot_l, l_dot_v) = match light {
             Light::Ambient(a) => {
-                ambient = ambient.add(V3::splat(a.color));
+                if mask.ambient {
+                    acc = m.ka.mul(V3::splat(a.color)).add(acc);
+                }
                 continue;
             }
             Light::Directional(d) => {
@@ -301,9 +305,9 @@ pub fn shade8_masked<V: Lanes>(
             continue;
         }
         let (ld, ls, la) = light.colors();
-        if la != glam::Vec3::ZERO {
+        if mask.ambient && la != glam::Vec3::ZERO {
             let f = V::select(reached, factor, zero);
-            ambient = ambient.add(V3::splat(la).scale(f));
+            acc = m.ka.mul(V3::splat(la)).mul_add_scalar(f, acc);
         }
         let lit = reached & front & n_dot_l.gt(zero);
         if !lit.any() {
@@ -315,9 +319,11 @@ pub fn shade8_masked<V: Lanes>(
             continue;
         }
         let fv = factor * vis;
-        let dw = V::select(lit, fv * n_dot_l, zero);
-        diffuse = V3::splat(ld).mul_add_scalar(dw, diffuse);
-        if any_spec {
+        if mask.diffuse {
+            let dw = V::select(lit, fv * n_dot_l, zero);
+            acc = m.kd.mul(V3::splat(ld)).mul_add_scalar(dw, acc);
+        }
+        if any_spec && mask.specular {
             let cos = match model {
                 SpecularModel::Phong => {
                     let two_ndl = n_dot_l + n_dot_l;
@@ -341,29 +347,11 @@ pub fn shade8_masked<V: Lanes>(
             if worth.any() {
                 let s = pow_whole_or(cos.max(zero), m.alpha, whole_alpha);
                 let sw = V::select(spec_lanes, fv * s, zero);
-                specular = V3::splat(ls).mul_add_scalar(sw, specular);
+                acc = m.ks.mul(V3::splat(ls)).mul_add_scalar(sw, acc);
             }
         }
     }
-    if mask.is_all() {
-        return m
-            .ke
-            .add(m.ka.mul(ambient))
-            .add(m.kd.mul(diffuse))
-            .add(m.ks.mul(specular));
-    }
-    // The kept terms in the same order of summation.
-    let mut c = if mask.emission { m.ke } else { black };
-    if mask.ambient {
-        c = c.add(m.ka.mul(ambient));
-    }
-    if mask.diffuse {
-        c = c.add(m.kd.mul(diffuse));
-    }
-    if mask.specular {
-        c = c.add(m.ks.mul(specular));
-    }
-    c
+    acc
 }
 
 /// [`shade8`] on the best lanes this CPU has (AVX2+FMA, else portable), as arrays of the
