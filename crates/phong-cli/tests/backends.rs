@@ -62,15 +62,23 @@ fn example_mesh() {
     agree(&workspace().join("examples/scenes/shading-phong.toml"));
 }
 
+/// `name` under the shared assets, or `None` (with a message) where it is absent.
+fn shared_asset(name: &str) -> Option<PathBuf> {
+    let p = workspace().join("../shared/assets").join(name);
+    if p.exists() {
+        Some(p)
+    } else {
+        println!("skipped: {} is absent", p.display());
+        None
+    }
+}
+
 /// The Cornell box OBJ with the default rig.
 #[test]
 fn cornell_box() {
-    let p = workspace().join("../shared/assets/mcguire-cornell-box/CornellBox-Original.obj");
-    if !p.exists() {
-        println!("skipped: {} is absent", p.display());
-        return;
+    if let Some(p) = shared_asset("mcguire-cornell-box/CornellBox-Original.obj") {
+        agree(&p);
     }
-    agree(&p);
 }
 
 /// A cube whose corner lies just behind the eye, in front of a mesh sphere (`tests/agree/`):
@@ -87,7 +95,6 @@ fn clipped_faces_beside_the_eye() {
 /// single-triangle files, was vehicle_example's 99.82 %). Skipped where the assets are absent.
 #[test]
 fn shared_assets() {
-    let assets = workspace().join("../shared/assets");
     for name in [
         "khronos-gltf-samples/BoxTextured/glTF-Embedded/BoxTextured.gltf",
         "openmaterial-validation/objects/teapot_gold.gltf",
@@ -95,12 +102,9 @@ fn shared_assets() {
         "tinyobjloader-models/catmark_torus_creases0.obj",
         "tinyobjloader-models/cube-vertex-w-component.obj",
     ] {
-        let p = assets.join(name);
-        if !p.exists() {
-            println!("skipped: {} is absent", p.display());
-            continue;
+        if let Some(p) = shared_asset(name) {
+            agree_with(&p, &["--width", "320", "--height", "240"]);
         }
-        agree_with(&p, &["--width", "320", "--height", "240"]);
     }
 }
 
