@@ -19,7 +19,7 @@
 
 mod common;
 
-use common::compare::{compare, render_both, Edges};
+use common::compare::{compare, render_both, Agreement, Edges};
 use common::render_with_threads;
 use common::rng::Rng;
 use phong_model::light::SpotCone;
@@ -292,6 +292,17 @@ fn random_scene(seed: u64) -> Scene {
     s
 }
 
+/// Why `r`, the comparison of scene `label`, falls short of [`MIN_AGREEING`], if it does.
+fn shortfall(label: &str, r: &Agreement) -> Option<String> {
+    (r.fraction() < MIN_AGREEING).then(|| {
+        format!(
+            "{label}: {:.4} within {TOLERANCE}/255 (max diff {})",
+            r.fraction(),
+            r.max_diff
+        )
+    })
+}
+
 /// Every random scene, and a quarter of them on the portable lanes too: at least
 /// [`MIN_AGREEING`] of the pixels within [`TOLERANCE`]. (Pixels
 /// away from silhouettes may differ here, unlike in `agree_trace`: a hard spot cone's edge or
@@ -315,13 +326,7 @@ fn random_scenes_agree_with_the_tracer() {
             if r.fraction() < worst.0 {
                 worst = (r.fraction(), seed);
             }
-            if r.fraction() < MIN_AGREEING {
-                failures.push(format!(
-                    "scene {seed} ({level}): {:.4} within {TOLERANCE}/255 (max diff {})",
-                    r.fraction(),
-                    r.max_diff
-                ));
-            }
+            failures.extend(shortfall(&format!("scene {seed} ({level})"), &r));
         }
     }
     eprintln!("worst: scene {} at {:.5}", worst.1, worst.0);
@@ -341,15 +346,20 @@ fn scaled(mut s: Scene, k: f32) -> Scene {
     };
     for l in &mut s.lights {
         match l {
-            Light::Point(p) => {
-                p.position *= k;
-                att(&mut p.attenuation);
+            Light::Point(PointLight {
+                position,
+                attenuation,
+                ..
+            })
+            | Light::Spot(SpotLight {
+                position,
+                attenuation,
+                ..
+            }) => {
+                *position *= k;
+                att(attenuation);
             }
-            Light::Spot(p) => {
-                p.position *= k;
-                att(&mut p.attenuation);
-            }
-            _ => {}
+            Light::Ambient(_) | Light::Directional(_) => {}
         }
     }
     for o in &mut s.objects {
@@ -378,13 +388,7 @@ fn scaled_random_scenes_agree_with_the_tracer() {
         for k in [1e-3, 1e3] {
             let (a, b, tracer, scene) = render_both(scaled(random_scene(seed), k));
             let r = compare(&a, &b, &tracer, &scene, TOLERANCE, Edges::Objects);
-            if r.fraction() < MIN_AGREEING {
-                failures.push(format!(
-                    "scene {seed} scaled by {k}: {:.4} within {TOLERANCE}/255 (max diff {})",
-                    r.fraction(),
-                    r.max_diff
-                ));
-            }
+            failures.extend(shortfall(&format!("scene {seed} scaled by {k}"), &r));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
