@@ -8,9 +8,9 @@
 //! Sixteen points on a tilted patch seen from above, one material (`α = 32`, or `30.5` where a
 //! row says so: the power through `log2`/`exp2` instead of repeated squaring), every light
 //! reaching every point (the worst case for the loop: no light is skipped, every highlight is
-//! computed). Each row times 1 and 8 lights of one kind, so `ns/pt/light` is the cost one more
-//! light adds to a point. Times are the best of five runs (a shared machine only ever slows a
-//! run down).
+//! computed). Each row times 1 and 8 lights of one kind, in nanoseconds a point; the columns
+//! `simd/light` and `scalar/light` are what one more light adds to a point. Times are the best
+//! of five runs (a shared machine only ever slows a run down).
 
 use phong_model::{
     Attenuation, DirectionalLight, Light, PointLight, ShadingMaterial, SpecularModel, SpotCone,
