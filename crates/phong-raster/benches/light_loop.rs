@@ -40,17 +40,7 @@ fn points() -> [SurfacePoint; LANES] {
 fn lanes(pts: &[SurfacePoint; LANES], m: &ShadingMaterial) -> Points8 {
     let mut p = Points8::default();
     for (l, s) in pts.iter().enumerate() {
-        for k in 0..3 {
-            p.position[k][l] = s.position[k];
-            p.normal[k][l] = s.normal[k];
-            p.view[k][l] = s.view[k];
-            p.ambient[k][l] = m.ambient[k];
-            p.diffuse[k][l] = m.diffuse[k];
-            p.specular[k][l] = m.specular[k];
-            p.emission[k][l] = m.emission[k];
-        }
-        p.two_sided[l] = s.two_sided;
-        p.shininess[l] = m.shininess;
+        p.set_lane(l, s, m);
     }
     p
 }

@@ -18,7 +18,7 @@
 use crate::simd::math::{pow0, pow_whole_or, powi, whole, whole_exponent};
 use crate::simd::portable::Portable;
 use crate::simd::{LaneMask, Lanes, Level, LANES, V3};
-use phong_model::{Attenuation, Light, SpecularModel, TermMask};
+use phong_model::{Attenuation, Light, ShadingMaterial, SpecularModel, SurfacePoint, TermMask};
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// Sixteen shading points in structure-of-arrays form (arrays, for callers and tests that
@@ -87,7 +87,41 @@ impl<V: Lanes> Mat8<V> {
     }
 }
 
+/// Writes `v` into lane `lane` of the three coordinate arrays `dst`.
+#[inline(always)]
+fn put3(dst: &mut [[f32; LANES]; 3], lane: usize, v: glam::Vec3) {
+    dst[0][lane] = v.x;
+    dst[1][lane] = v.y;
+    dst[2][lane] = v.z;
+}
+
 impl Points8 {
+    /// Lane `lane` holds `point` with material `m`.
+    #[inline(always)]
+    pub fn set_lane(&mut self, lane: usize, point: &SurfacePoint, m: &ShadingMaterial) {
+        put3(&mut self.position, lane, point.position);
+        put3(&mut self.normal, lane, point.normal);
+        put3(&mut self.view, lane, point.view);
+        self.two_sided[lane] = point.two_sided;
+        self.set_material(lane, m);
+    }
+
+    /// Lane `lane`'s normal is `n`.
+    #[inline(always)]
+    pub fn set_normal(&mut self, lane: usize, n: glam::Vec3) {
+        put3(&mut self.normal, lane, n);
+    }
+
+    /// Lane `lane`'s material is `m`.
+    #[inline(always)]
+    pub fn set_material(&mut self, lane: usize, m: &ShadingMaterial) {
+        put3(&mut self.ambient, lane, m.ambient);
+        put3(&mut self.diffuse, lane, m.diffuse);
+        put3(&mut self.specular, lane, m.specular);
+        put3(&mut self.emission, lane, m.emission);
+        self.shininess[lane] = m.shininess;
+    }
+
     /// The geometry lanes.
     #[inline(always)]
     pub fn geometry<V: Lanes>(&self) -> Geom8<V> {

@@ -130,21 +130,7 @@ fn random_points(r: &mut Rng, whole: bool) -> (Points8, Vec<(SurfacePoint, Shadi
             shininess,
             emission: r.color() * 0.1,
         };
-        for (dst, v) in [
-            (&mut pts.position, point.position),
-            (&mut pts.normal, point.normal),
-            (&mut pts.view, point.view),
-            (&mut pts.ambient, m.ambient),
-            (&mut pts.diffuse, m.diffuse),
-            (&mut pts.specular, m.specular),
-            (&mut pts.emission, m.emission),
-        ] {
-            dst[0][lane] = v.x;
-            dst[1][lane] = v.y;
-            dst[2][lane] = v.z;
-        }
-        pts.shininess[lane] = m.shininess;
-        pts.two_sided[lane] = point.two_sided;
+        pts.set_lane(lane, &point, &m);
         scalar.push((point, m));
     }
     (pts, scalar)

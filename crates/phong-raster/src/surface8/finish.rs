@@ -8,13 +8,7 @@ use crate::shade8::Points8;
 use crate::simd::LANES;
 use crate::view::View;
 use glam::{Vec2, Vec3};
-
-#[inline(always)]
-pub(super) fn put3(dst: &mut [[f32; LANES]; 3], lane: usize, v: Vec3) {
-    dst[0][lane] = v.x;
-    dst[1][lane] = v.y;
-    dst[2][lane] = v.z;
-}
+use phong_model::SurfacePoint;
 
 /// The lanes' barycentric coordinates `(u, v, w)` of their triangles.
 pub(super) struct Barycentrics {
@@ -79,7 +73,7 @@ pub(super) fn finish(
             let [t0, t1, t2] = tri.map(|k| data.uvs[k as usize]);
             let uv: Vec2 = t0 * w[lane] + t1 * u[lane] + t2 * v[lane];
             let m = g.material[lane] as usize;
-            put_material(pts, lane, &data.scene.materials[m].at(uv));
+            pts.set_material(lane, &data.scene.materials[m].at(uv));
             if data.scene.materials[m].normal_map.is_some() {
                 let mesh = &data.meshes[data.triangle_meshes[t as usize] as usize];
                 let n = Vec3::new(
@@ -89,19 +83,10 @@ pub(super) fn finish(
                 );
                 let weights = [w[lane], u[lane], v[lane]];
                 let n = crate::surface::normal_mapped(data, mesh, t, n, weights, uv);
-                put3(&mut pts.normal, lane, n);
+                pts.set_normal(lane, n);
             }
         }
     }
-}
-
-#[inline(always)]
-pub(super) fn put_material(pts: &mut Points8, lane: usize, m: &phong_model::ShadingMaterial) {
-    put3(&mut pts.ambient, lane, m.ambient);
-    put3(&mut pts.diffuse, lane, m.diffuse);
-    put3(&mut pts.specular, lane, m.specular);
-    put3(&mut pts.emission, lane, m.emission);
-    pts.shininess[lane] = m.shininess;
 }
 
 /// A lane done by the scalar [`crate::surface::surface`].
@@ -119,11 +104,13 @@ fn finish_scalar(
         crate::surface::Surface::Background => {}
         crate::surface::Surface::Color(c) => fixed[lane] = c,
         crate::surface::Surface::Lit(p) => {
-            put3(&mut pts.position, lane, p.position);
-            put3(&mut pts.normal, lane, p.normal);
-            put3(&mut pts.view, lane, p.view);
-            put_material(pts, lane, &p.material);
-            pts.two_sided[lane] = p.two_sided;
+            let point = SurfacePoint {
+                position: p.position,
+                normal: p.normal,
+                view: p.view,
+                two_sided: p.two_sided,
+            };
+            pts.set_lane(lane, &point, &p.material);
             lit[lane] = true;
         }
     }
