@@ -1,11 +1,13 @@
 //! One shadow map: the depth of the nearest bounded surface (mesh or sphere) along each texel's
 //! ray from the light, rasterized like the camera's view — triangles through the same fixed-point
 //! rasterizer, spheres ray-cast per texel — and the filtered lookup that turns it into a light's
-//! visibility at a point.
+//! visibility at a point, one point at a time ([`Map::visibility`]) or sixteen in lanes
+//! ([`Map::visibility_lanes`], the shading pass's: the same operations, the same bits).
 
 use crate::clip::ClipPlanes;
 use crate::raster::{draw_triangle, ScreenVertex, TileTarget};
 use crate::scene_data::SceneData;
+use crate::simd::{LaneMask, Lanes, V3};
 use crate::surface::ray_sphere_hit;
 use crate::tiles::TileRect;
 use glam::Vec3;
@@ -17,6 +19,11 @@ pub const NORMAL_OFFSET_TEXELS: f32 = 1.5;
 /// And the occluder must be this many texels nearer the light than the receiver.
 pub const DEPTH_BIAS_TEXELS: f32 = 1.0;
 
+// `Map::visibility_lanes` computes texel indices in `f32`: exact below 2²⁴ texels.
+const _: () = assert!(
+    phong_model::raster_plan::MAP_SIZE <= 4096 && phong_model::raster_plan::CUBE_FACE_SIZE <= 4096
+);
+
 /// A square depth map.
 #[derive(Clone, Debug)]
 pub struct Map {
@@ -24,7 +31,9 @@ pub struct Map {
     pub proj: Projection,
     /// Texels per side.
     pub size: u32,
-    /// Depth keys, row-major ([`Projection::key`]).
+    /// The depth of the nearest surface along each texel's ray (`+∞` where there is none),
+    /// row-major: the rasterizer's depth keys ([`Projection::key`]) turned into depths once the
+    /// map is drawn, so that a lookup compares without a division.
     pub depth: Vec<f32>,
 }
 
@@ -83,6 +92,9 @@ impl Map {
         for s in &data.spheres {
             map.draw_sphere(s.center, s.radius);
         }
+        for d in &mut map.depth {
+            *d = proj.depth_of_key(*d);
+        }
         map
     }
 
@@ -140,7 +152,7 @@ impl Map {
             if i < 0 || j < 0 || i >= n || j >= n {
                 return 1.0;
             }
-            let occ = self.proj.depth_of_key(self.depth[(j * n + i) as usize]);
+            let occ = self.depth[(j * n + i) as usize];
             if z <= occ + bias {
                 1.0
             } else {
@@ -151,4 +163,118 @@ impl Map {
         let bottom = lit(x0, y0 + 1) * (1.0 - fx) + lit(x0 + 1, y0 + 1) * fx;
         top * (1.0 - fy) + bottom * fy
     }
+
+    /// [`Map::visibility`] of sixteen points `p` (normals `n`) at once, read only in the lanes
+    /// of `live` (the others hold 1): every lane computed by the scalar lookup's operations in
+    /// its order — no fused multiply-add, a true division — so each lane is the bits
+    /// `visibility` gives for it; only the four texels of each lane are read one by one.
+    /// (No closures here: one compiled apart from the caller would lose its CPU features.)
+    #[inline(always)]
+    pub fn visibility_lanes<V: Lanes>(&self, p: &V3<V>, n: &V3<V>, live: V::Mask) -> V {
+        let (zero, one) = (V::splat(0.0), V::splat(1.0));
+        let size = self.size as f32;
+        // The texel coordinates of the offset point, its depth, the depth bias and the lanes
+        // the map covers (the others see the light: 1).
+        let (x, y, z, bias, ok) = match self.proj {
+            Projection::Ortho {
+                origin,
+                s,
+                u,
+                f,
+                scale,
+                ..
+            } => {
+                let ws = 1.0 / scale;
+                let q = *p + n.scale(V::splat(NORMAL_OFFSET_TEXELS * ws));
+                let r = q - V3::splat(origin);
+                let cx = r.dot(V3::splat(s)) * V::splat(scale);
+                let cy = -r.dot(V3::splat(u)) * V::splat(scale);
+                let z = r.dot(V3::splat(f));
+                // `c.w` is 1: `c.x / c.w` is `c.x`.
+                let (x, y) = (cx - V::splat(0.5), cy - V::splat(0.5));
+                let bias = V::splat(DEPTH_BIAS_TEXELS * ws);
+                (x, y, z, bias, finite(x) & finite(y))
+            }
+            Projection::Persp {
+                eye,
+                s,
+                u,
+                f,
+                tan_half,
+                znear,
+            } => {
+                let eye = V3::splat(eye);
+                let z0 = (*p - eye).dot(V3::splat(f));
+                let ws = texel_persp(z0, tan_half, size);
+                let q = *p + n.scale(V::splat(NORMAL_OFFSET_TEXELS) * ws);
+                let r = q - eye;
+                let (rx, ry, z) = (
+                    r.dot(V3::splat(s)),
+                    r.dot(V3::splat(u)),
+                    r.dot(V3::splat(f)),
+                );
+                let c = 0.5 * size;
+                let k = c / tan_half;
+                let cz = V::splat(c) * z;
+                let (cx, cy) = (cz + V::splat(k) * rx, cz - V::splat(k) * ry);
+                // `c.w` is the depth `z`: in front of the light and beyond the near plane.
+                let front = z.gt(zero) & z.gt(V::splat(znear));
+                let (x, y) = (cx / z - V::splat(0.5), cy / z - V::splat(0.5));
+                let bias = V::splat(DEPTH_BIAS_TEXELS) * texel_persp(z, tan_half, size);
+                (x, y, z, bias, front & finite(x) & finite(y))
+            }
+        };
+        let ok = ok & live;
+        if !ok.any() {
+            return one;
+        }
+        let (x0, y0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - x0, y - y0);
+        let (x1, y1) = (x0 + one, y0 + one);
+        // Texel rows and columns inside the map; the others see the light. (Integer-valued
+        // floats: compared exactly, and far outside the map where the scalar lookup's `i64`
+        // would saturate.)
+        let last = V::splat(size - 1.0);
+        let (in_x0, in_x1) = (inside(x0, last), inside(x1, last));
+        let (in_y0, in_y1) = (inside(y0, last), inside(y1, last));
+        let (ix0, ix1) = (x0.max(zero).min(last), x1.max(zero).min(last));
+        let (iy0, iy1) = (y0.max(zero).min(last), y1.max(zero).min(last));
+        let top = self.tap(ix0, iy0, in_x0 & in_y0, z, bias) * (one - fx)
+            + self.tap(ix1, iy0, in_x1 & in_y0, z, bias) * fx;
+        let bottom = self.tap(ix0, iy1, in_x0 & in_y1, z, bias) * (one - fx)
+            + self.tap(ix1, iy1, in_x1 & in_y1, z, bias) * fx;
+        V::select(ok, top * (one - fy) + bottom * fy, one)
+    }
+
+    /// One filter tap of [`Map::visibility_lanes`]: 1 where texel `(ix, iy)` (clamped into the
+    /// map) lets depth `z` through with `bias`, or where the tap is not `valid` (off the map).
+    #[inline(always)]
+    fn tap<V: Lanes>(&self, ix: V, iy: V, valid: V::Mask, z: V, bias: V) -> V {
+        let (zero, one) = (V::splat(0.0), V::splat(1.0));
+        // Exact: the index is below 2²⁴ for maps of at most 4096 texels a side.
+        let index = (iy * V::splat(self.size as f32) + ix).to_array();
+        let occ = V::from_fn(|l| self.depth[index[l] as usize]);
+        // `z <= occ + bias`, false for NaN.
+        let through = (occ + bias).gt(z) | z.eq(occ + bias);
+        V::select(valid & through, one, V::select(valid, zero, one))
+    }
+}
+
+/// Lanes holding finite values.
+#[inline(always)]
+fn finite<V: Lanes>(x: V) -> V::Mask {
+    let zero = V::splat(0.0);
+    (x * zero).eq(zero)
+}
+
+/// [`Projection::texel_size`] of a perspective map in lanes, by its operations.
+#[inline(always)]
+fn texel_persp<V: Lanes>(z: V, tan_half: f32, size: f32) -> V {
+    V::splat(2.0) * z.max(V::splat(0.0)) * V::splat(tan_half) / V::splat(size)
+}
+
+/// Integer-valued lanes in `[0, last]`.
+#[inline(always)]
+fn inside<V: Lanes>(t: V, last: V) -> V::Mask {
+    !t.lt(V::splat(0.0)) & !t.gt(last)
 }

@@ -246,6 +246,17 @@ impl Lanes for Avx {
         }
     }
     #[inline(always)]
+    fn floor(self) -> Self {
+        // SAFETY: see the module documentation.
+        unsafe {
+            both!(
+                Avx,
+                _mm256_round_ps::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>,
+                self
+            )
+        }
+    }
+    #[inline(always)]
     fn split_exponent(self) -> (Self, Self) {
         // SAFETY: see the module documentation.
         unsafe {

@@ -109,6 +109,8 @@ pub trait Lanes:
     fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
     /// Rounds to the nearest integer, ties to even.
     fn round(self) -> Self;
+    /// Rounds down to an integer (`f32::floor`).
+    fn floor(self) -> Self;
     /// For positive normal `self`: `(e, m)` with `self = m · 2^e`, `m` in `[1, 2)`, `e` an
     /// integer-valued float.
     fn split_exponent(self) -> (Self, Self);

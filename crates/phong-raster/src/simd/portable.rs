@@ -170,6 +170,10 @@ impl Lanes for Portable {
         Portable(map(self.0, f32::round_ties_even))
     }
     #[inline(always)]
+    fn floor(self) -> Self {
+        Portable(map(self.0, f32::floor))
+    }
+    #[inline(always)]
     fn split_exponent(self) -> (Self, Self) {
         let bits = self.0.map(f32::to_bits);
         let e = bits.map(|b| ((b >> MANTISSA_BITS) as i32 - EXPONENT_BIAS) as f32);
