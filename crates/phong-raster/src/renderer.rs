@@ -50,6 +50,8 @@ pub struct Rasterizer {
     analytic: Analytic,
     gouraud: Vec<Vec3>,
     shadows: Option<ShadowMaps>,
+    /// Whether the lights may have changed since `shadows` were drawn (the objects have not).
+    shadows_stale: bool,
     floors: SpecFloors,
     scratch: Vec<Mutex<Scratch>>,
     stats: RenderStats,
@@ -82,6 +84,7 @@ impl Rasterizer {
             analytic: Analytic::default(),
             gouraud: Vec::new(),
             shadows: None,
+            shadows_stale: false,
             floors: SpecFloors::default(),
             scratch: Vec::new(),
             stats: RenderStats::default(),
@@ -94,14 +97,23 @@ impl Rasterizer {
 
     /// Replaces the scene (e.g. a viewer moved a light) keeping buffers. Where only lights,
     /// materials, settings or the camera changed (the objects are equal), the prepared
-    /// geometry is kept and only the material tables are rebuilt.
+    /// geometry is kept and only the material tables are rebuilt, and the next frame with
+    /// shadows draws only the shadow maps of lights that changed ([`ShadowMaps::update`]).
     pub fn set_scene(&mut self, scene: Arc<Scene>) -> Result<(), RenderError> {
-        if !self.data.update_materials(&scene) {
+        if self.data.update_materials(&scene) {
+            self.shadows_stale = true;
+        } else {
             self.data = SceneData::new(scene)?;
             self.geometry_for = None;
+            self.shadows = None;
         }
-        self.shadows = None;
         Ok(())
+    }
+
+    /// How many shadow maps the last frame that needed new ones drew (a point light's cube
+    /// counts six; maps kept from before are not counted): for tests.
+    pub fn shadow_maps_drawn(&self) -> usize {
+        self.shadows.as_ref().map_or(0, ShadowMaps::drawn)
     }
 
     /// The SIMD level the visibility and shading passes run on: the best this CPU has, unless
@@ -235,8 +247,9 @@ impl Renderer for Rasterizer {
             self.geometry_for = Some(key);
         }
         self.analytic.setup(&self.data, &view, &tiles);
-        if scene.shadows(false) && self.shadows.is_none() {
-            self.shadows = Some(ShadowMaps::build(&self.data));
+        if scene.shadows(false) && (self.shadows.is_none() || self.shadows_stale) {
+            self.shadows = Some(ShadowMaps::update(&self.data, self.shadows.take()));
+            self.shadows_stale = false;
         }
         let shadows = if scene.shadows(false) {
             self.shadows.as_ref()
@@ -584,5 +597,78 @@ mod tests {
                 "{culled} of {tiles} tiles skip a light"
             );
         }
+    }
+
+    /// A scene change that keeps the objects redraws only the shadow maps of the lights that
+    /// changed — none for a new camera, a new material or lights in another order, one cube for
+    /// a moved point light — and every frame equals, bit for bit, a new rasterizer's frame of
+    /// the same scene.
+    #[test]
+    fn shadow_maps_are_kept_for_unchanged_lights() {
+        let mut scene = spot_scene();
+        scene.settings.shadows = Some(true);
+        // An occluder over the hills, in the point light's and the wide spot's way.
+        scene.objects.push(Object::Sphere(phong_model::Sphere {
+            center: Vec3::new(1.0, 1.3, 0.5),
+            radius: 0.6,
+            material: 0,
+            two_sided: false,
+        }));
+        let bits = |im: &Image| -> Vec<u32> {
+            im.pixels
+                .iter()
+                .flat_map(|p| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()])
+                .collect()
+        };
+        let fresh = |scene: &Scene| {
+            let mut r = Rasterizer::new(Arc::new(scene.clone())).unwrap();
+            let mut image = Image::new(1, 1);
+            r.render_into(&mut image, &phong_model::NoProgress).unwrap();
+            (bits(&image), r.shadow_maps_drawn())
+        };
+        let mut r = Rasterizer::new(Arc::new(scene.clone())).unwrap();
+        let mut image = Image::new(1, 1);
+        r.render_into(&mut image, &phong_model::NoProgress).unwrap();
+        // Three spot frusta and a point light's cube.
+        assert_eq!(r.shadow_maps_drawn(), 9);
+        assert_eq!(bits(&image), fresh(&scene).0);
+        let mut step = |scene: &Scene, drawn: usize, what: &str| {
+            let before = bits(&image);
+            r.set_scene(Arc::new(scene.clone())).unwrap();
+            r.render_into(&mut image, &phong_model::NoProgress).unwrap();
+            assert_eq!(r.shadow_maps_drawn(), drawn, "{what}: maps drawn");
+            let (want, all) = fresh(scene);
+            assert!(
+                bits(&image) == want,
+                "{what}: the frame differs from a new one's"
+            );
+            // Every change but the new order shows, and the shadows are there (the frame
+            // without them differs).
+            assert!(
+                bits(&image) != before || what == "lights reordered",
+                "{what}: the frame did not change"
+            );
+            let mut unshadowed = scene.clone();
+            unshadowed.settings.shadows = Some(false);
+            assert!(fresh(&unshadowed).0 != want, "{what}: no shadows");
+            all
+        };
+        scene.camera.eye += Vec3::new(0.5, 0.2, -0.3);
+        step(&scene, 0, "camera moved");
+        scene.materials[0].shininess = 60.0;
+        step(&scene, 0, "material changed");
+        scene.lights.swap(0, 1);
+        step(&scene, 0, "lights reordered");
+        if let Light::Point(p) = &mut scene.lights[3] {
+            p.position += Vec3::new(0.3, 0.0, 0.2);
+        }
+        step(&scene, 6, "point light moved");
+        if let Light::Spot(s) = &mut scene.lights[2] {
+            s.cone = SpotCone::new(8f32.to_radians());
+        }
+        step(&scene, 1, "spot cone narrowed");
+        scene.lights.pop();
+        // Fewer maps: the others keep their sides (well under the memory cap).
+        assert_eq!(step(&scene, 0, "point light removed"), 3);
     }
 }

@@ -16,8 +16,11 @@
 //!
 //! Which maps there are, their sizes and projections are the plan both rasterizing back ends
 //! share ([`phong_model::raster_plan`]); this module renders and filters them.
-//! The maps depend on the scene only, not the camera: they are built on the first frame with
-//! shadows after `new`/`set_scene` and reused by later frames.
+//! The maps depend on the objects and the lights only, not on the camera or the materials: they
+//! are built on the first frame with shadows and reused by later frames; after a `set_scene`
+//! that keeps the objects ([`ShadowMaps::update`]) only the lights whose maps changed (moved,
+//! turned, a new cone) are drawn again — orbiting the camera or editing one light of a viewer's
+//! scene does not redraw every light's maps.
 
 pub mod map;
 
@@ -52,6 +55,10 @@ enum LightMaps {
 #[derive(Clone, Debug)]
 pub struct ShadowMaps {
     lights: Vec<LightMaps>,
+    /// What each light's maps were drawn for: its plan and the side of its maps.
+    drawn_for: Vec<(LightPlan, u32)>,
+    /// How many maps the last [`ShadowMaps::update`] drew (the others it kept).
+    drawn: usize,
     planes: Vec<(Vec3, Vec3)>,
     /// Every light's position or direction, for the plane test.
     sources: Vec<Source>,
@@ -67,22 +74,72 @@ enum Source {
 impl ShadowMaps {
     /// Renders every light's maps for `data`.
     pub fn build(data: &SceneData) -> ShadowMaps {
+        ShadowMaps::update(data, None)
+    }
+
+    /// The maps of `data`, keeping from `old` — maps built for the same objects — every light's
+    /// maps whose plan (projection and side) is unchanged, wherever that light now stands in
+    /// the list, and drawing only the others.
+    pub fn update(data: &SceneData, old: Option<ShadowMaps>) -> ShadowMaps {
         let plan = ShadowPlan::for_lights(&data.scene.lights, data.bounds);
         let (single, face) = (plan.single_size, plan.face_size);
-        let lights = plan
+        let drawn_for: Vec<(LightPlan, u32)> = plan
             .lights
-            .into_par_iter()
-            .map(|p| match p {
-                LightPlan::None => LightMaps::None,
-                LightPlan::Single(proj) => LightMaps::Single(Map::render(data, proj, single)),
-                LightPlan::Cube { position, faces } => {
+            .into_iter()
+            .map(|p| {
+                let side = match p {
+                    LightPlan::None => 0,
+                    LightPlan::Single(_) => single,
+                    LightPlan::Cube { .. } => face,
+                };
+                (p, side)
+            })
+            .collect();
+        let mut kept: Vec<Option<((LightPlan, u32), LightMaps)>> = match old {
+            Some(old) => old
+                .drawn_for
+                .into_iter()
+                .zip(old.lights)
+                .map(Some)
+                .collect(),
+            None => Vec::new(),
+        };
+        let reused: Vec<Option<LightMaps>> = drawn_for
+            .iter()
+            .map(|key| {
+                let k = kept
+                    .iter()
+                    .position(|e| e.as_ref().is_some_and(|(was, _)| was == key))?;
+                kept[k].take().map(|(_, maps)| maps)
+            })
+            .collect();
+        let drawn = drawn_for
+            .iter()
+            .zip(&reused)
+            .filter(|(_, r)| r.is_none())
+            .map(|((p, _), _)| match p {
+                LightPlan::None => 0,
+                LightPlan::Single(_) => 1,
+                LightPlan::Cube { .. } => 6,
+            })
+            .sum();
+        let lights = drawn_for
+            .par_iter()
+            .zip(reused)
+            .map(|((p, side), reused)| match (reused, p) {
+                (Some(maps), _) => maps,
+                (None, LightPlan::None) => LightMaps::None,
+                (None, LightPlan::Single(proj)) => {
+                    LightMaps::Single(Map::render(data, *proj, *side))
+                }
+                (None, LightPlan::Cube { position, faces }) => {
                     let faces: Vec<Map> = faces
                         .par_iter()
-                        .map(|&proj| Map::render(data, proj, face))
+                        .map(|&proj| Map::render(data, proj, *side))
                         .collect();
                     match <[Map; 6]>::try_from(faces) {
                         Ok(faces) => LightMaps::Cube {
-                            position,
+                            position: *position,
                             faces: Box::new(faces),
                         },
                         Err(_) => LightMaps::None,
@@ -103,9 +160,16 @@ impl ShadowMaps {
             .collect();
         ShadowMaps {
             lights,
+            drawn_for,
+            drawn,
             planes: data.planes.iter().map(|p| (p.point, p.normal)).collect(),
             sources,
         }
+    }
+
+    /// How many maps (a cube counts six) the last [`ShadowMaps::update`] drew rather than kept.
+    pub fn drawn(&self) -> usize {
+        self.drawn
     }
 
     /// `V_j` of light `light` at `p` with the normal `n` turned towards the viewer, in [0, 1].
