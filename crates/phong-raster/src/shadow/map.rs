@@ -5,7 +5,7 @@
 //! ([`Map::visibility_lanes`], the shading pass's: the same operations, the same bits).
 
 use crate::clip::ClipPlanes;
-use crate::raster::{draw_triangle, ScreenVertex, TileTarget};
+use crate::raster::{draw_triangle, ScreenVertex, TileTarget, OUT_NEAR, SUBPIXEL_BITS};
 use crate::scene_data::SceneData;
 use crate::simd::{LaneMask, Lanes, V3};
 use crate::surface::ray_sphere_hit;
@@ -76,12 +76,34 @@ impl Map {
             }
             Projection::Persp { znear, .. } => {
                 let planes = ClipPlanes::new(znear, size, size);
+                // Each vertex's outcode (high bits) or, where it has none, the sides of the map
+                // it lies beyond (low bits). Most of a scene lies off any one face of a cube or
+                // behind it: a triangle beyond one side has no texel centre in its box, and one
+                // wholly nearer than the near plane clips to nothing — both are skipped here,
+                // where drawing or clipping them would write nothing.
+                let edge = (size as i32) << SUBPIXEL_BITS;
+                let codes: Vec<u8> = verts
+                    .iter()
+                    .map(|(c, v)| match planes.outcode(*c) {
+                        0 => {
+                            (v.x < 0) as u8
+                                | ((v.x > edge) as u8) << 1
+                                | ((v.y < 0) as u8) << 2
+                                | ((v.y > edge) as u8) << 3
+                        }
+                        out => (out as u8) << 4,
+                    })
+                    .collect();
+                let near = (OUT_NEAR as u8) << 4;
                 for tri in &data.triangles {
-                    let c = tri.map(|k| verts[k as usize].0);
-                    if c.iter().all(|c| planes.outcode(*c) == 0) {
-                        let v = tri.map(|k| verts[k as usize].1);
-                        draw_triangle(&v, 0, false, false, &mut target);
-                    } else {
+                    let [a, b, c] = tri.map(|k| codes[k as usize]);
+                    if (a | b | c) >> 4 == 0 {
+                        if a & b & c == 0 {
+                            let v = tri.map(|k| verts[k as usize].1);
+                            draw_triangle(&v, 0, false, false, &mut target);
+                        }
+                    } else if a & b & c & near == 0 {
+                        let c = tri.map(|k| verts[k as usize].0);
                         planes.clip(c, &mut |piece| {
                             draw_triangle(&piece, 0, false, false, &mut target)
                         });
