@@ -45,15 +45,7 @@ impl Map {
             size,
             depth: vec![proj.empty_key(); size as usize * size as usize],
         };
-        let verts: Vec<(glam::Vec4, ScreenVertex)> = data
-            .positions
-            .iter()
-            .map(|&p| {
-                let c = proj.clip(p, size);
-                let inv_w = 1.0 / c.w;
-                (c, ScreenVertex::new(c.x * inv_w, c.y * inv_w, c.z * inv_w))
-            })
-            .collect();
+        let clip: Vec<glam::Vec4> = data.positions.iter().map(|&p| proj.clip(p, size)).collect();
         let rect = TileRect {
             x0: 0,
             y0: 0,
@@ -69,41 +61,46 @@ impl Map {
         match proj {
             Projection::Ortho { .. } => {
                 // The map covers the scene's bounds, so no vertex needs clipping.
+                let verts: Vec<ScreenVertex> = clip.iter().map(screen).collect();
                 for tri in &data.triangles {
-                    let v = tri.map(|k| verts[k as usize].1);
+                    let v = tri.map(|k| verts[k as usize]);
                     draw_triangle(&v, 0, false, false, &mut target);
                 }
             }
             Projection::Persp { znear, .. } => {
                 let planes = ClipPlanes::new(znear, size, size);
-                // Each vertex's outcode (high bits) or, where it has none, the sides of the map
-                // it lies beyond (low bits). Most of a scene lies off any one face of a cube or
-                // behind it: a triangle beyond one side has no texel centre in its box, and one
-                // wholly nearer than the near plane clips to nothing — both are skipped here,
-                // where drawing or clipping them would write nothing.
+                // Each vertex's outcode (high bits) or, where it has none, its screen position
+                // and the sides of the map it lies beyond (low bits); only triangles of vertices
+                // without outcodes use screen positions, so the others get none (about half of
+                // a scene lies behind any one cube face). Most of a scene lies off any one face
+                // or behind it: a triangle beyond one side has no texel centre in its box, and
+                // one wholly nearer than the near plane clips to nothing — both are skipped
+                // here, where drawing or clipping them would write nothing.
                 let edge = (size as i32) << SUBPIXEL_BITS;
-                let codes: Vec<u8> = verts
+                let (codes, verts): (Vec<u8>, Vec<ScreenVertex>) = clip
                     .iter()
-                    .map(|(c, v)| match planes.outcode(*c) {
+                    .map(|c| match planes.outcode(*c) {
                         0 => {
-                            (v.x < 0) as u8
+                            let v = screen(c);
+                            let sides = (v.x < 0) as u8
                                 | ((v.x > edge) as u8) << 1
                                 | ((v.y < 0) as u8) << 2
-                                | ((v.y > edge) as u8) << 3
+                                | ((v.y > edge) as u8) << 3;
+                            (sides, v)
                         }
-                        out => (out as u8) << 4,
+                        out => ((out as u8) << 4, ScreenVertex::default()),
                     })
-                    .collect();
+                    .unzip();
                 let near = (OUT_NEAR as u8) << 4;
                 for tri in &data.triangles {
                     let [a, b, c] = tri.map(|k| codes[k as usize]);
                     if (a | b | c) >> 4 == 0 {
                         if a & b & c == 0 {
-                            let v = tri.map(|k| verts[k as usize].1);
+                            let v = tri.map(|k| verts[k as usize]);
                             draw_triangle(&v, 0, false, false, &mut target);
                         }
                     } else if a & b & c & near == 0 {
-                        let c = tri.map(|k| verts[k as usize].0);
+                        let c = tri.map(|k| clip[k as usize]);
                         planes.clip(c, &mut |piece| {
                             draw_triangle(&piece, 0, false, false, &mut target)
                         });
@@ -299,4 +296,11 @@ fn texel_persp<V: Lanes>(z: V, tan_half: f32, size: f32) -> V {
 #[inline(always)]
 fn inside<V: Lanes>(t: V, last: V) -> V::Mask {
     !t.lt(V::splat(0.0)) & !t.gt(last)
+}
+
+/// The screen vertex of clip-space point `c` (in front of the near plane, inside the guard band).
+#[inline]
+fn screen(c: &glam::Vec4) -> ScreenVertex {
+    let inv_w = 1.0 / c.w;
+    ScreenVertex::new(c.x * inv_w, c.y * inv_w, c.z * inv_w)
 }
