@@ -274,7 +274,7 @@ impl Map {
         let index = (iy * V::splat(self.size as f32) + ix).to_array();
         let occ = V::from_fn(|l| self.depth[index[l] as usize]);
         // `z <= occ + bias`, false for NaN.
-        let through = (occ + bias).gt(z) | z.eq(occ + bias);
+        let through = super::ge(occ + bias, z);
         V::select(valid & through, one, V::select(valid, zero, one))
     }
 }
