@@ -7,7 +7,7 @@
 use crate::clip::ClipPlanes;
 use crate::raster::{draw_triangle, ScreenVertex, TileTarget, OUT_NEAR, SUBPIXEL_BITS};
 use crate::scene_data::SceneData;
-use crate::simd::{LaneMask, Lanes, V3};
+use crate::simd::{finite, LaneMask, Lanes, V3};
 use crate::surface::ray_sphere_hit;
 use crate::tiles::TileRect;
 use glam::Vec3;
@@ -277,13 +277,6 @@ impl Map {
         let through = super::ge(occ + bias, z);
         V::select(valid & through, one, V::select(valid, zero, one))
     }
-}
-
-/// Lanes holding finite values.
-#[inline(always)]
-fn finite<V: Lanes>(x: V) -> V::Mask {
-    let zero = V::splat(0.0);
-    (x * zero).eq(zero)
 }
 
 /// [`Projection::texel_size`] of a perspective map in lanes, by its operations.

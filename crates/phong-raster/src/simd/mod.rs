@@ -129,6 +129,13 @@ pub trait Lanes:
     fn bits_eq(self, mask: u32, value: u32) -> Self::Mask;
 }
 
+/// Lanes holding finite values (`x · 0 = 0`: false for ±∞ and NaN).
+#[inline(always)]
+pub fn finite<V: Lanes>(x: V) -> V::Mask {
+    let zero = V::splat(0.0);
+    (x * zero).eq(zero)
+}
+
 /// A 3-vector of lanes (structure of arrays).
 #[derive(Clone, Copy)]
 pub struct V3<V> {

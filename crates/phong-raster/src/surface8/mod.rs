@@ -19,7 +19,7 @@ mod gather;
 
 use crate::scene_data::{SceneData, INFO_MATERIAL_MASK, INFO_TWO_SIDED};
 use crate::shade8::{Geom8, Mat8, Points8};
-use crate::simd::{LaneMask, Lanes, LANES, V3};
+use crate::simd::{finite, LaneMask, Lanes, LANES, V3};
 use crate::view::View;
 use finish::{finish, Barycentrics, Group};
 use gather::{gather, lanes_of, Gathered, Kind};
@@ -177,7 +177,7 @@ fn interpolate<V: Lanes>(n0: V3<V>, n1: V3<V>, n2: V3<V>, [u, v, w]: [V; 3]) -> 
 #[inline(always)]
 fn unusable<V: Lanes>(len2: V) -> V::Mask {
     let zero = V::splat(0.0);
-    !len2.gt(zero) | !(len2 * zero).eq(zero)
+    !len2.gt(zero) | !finite(len2)
 }
 
 /// The points of samples `(i0 + k, j)` for the `n ≤ 8` samples `hits`; lanes that show
