@@ -186,7 +186,7 @@ impl Map {
     /// [`Map::visibility`] of sixteen points `p` (normals `n`) at once, read only in the lanes
     /// of `live` (the others hold 1): every lane computed by the scalar lookup's operations in
     /// its order — no fused multiply-add, a true division — so each lane is the bits
-    /// `visibility` gives for it; only the four texels of each lane are read one by one.
+    /// `visibility` gives for it; the four texels of each lane are read by [`Lanes::gather`].
     /// (No closures here: one compiled apart from the caller would lose its CPU features.)
     #[inline(always)]
     pub fn visibility_lanes<V: Lanes>(&self, p: &V3<V>, n: &V3<V>, live: V::Mask) -> V {
@@ -270,9 +270,9 @@ impl Map {
     #[inline(always)]
     fn tap<V: Lanes>(&self, ix: V, iy: V, valid: V::Mask, z: V, bias: V) -> V {
         let (zero, one) = (V::splat(0.0), V::splat(1.0));
-        // Exact: the index is below 2²⁴ for maps of at most 4096 texels a side.
-        let index = (iy * V::splat(self.size as f32) + ix).to_array();
-        let occ = V::from_fn(|l| self.depth[index[l] as usize]);
+        // Exact: the index is below 2²⁴ for maps of at most 4096 texels a side (and inside the
+        // map: `ix`, `iy` are clamped to it).
+        let occ = (iy * V::splat(self.size as f32) + ix).gather(&self.depth);
         // `z <= occ + bias`, false for NaN.
         let through = super::ge(occ + bias, z);
         V::select(valid & through, one, V::select(valid, zero, one))

@@ -127,6 +127,25 @@ pub trait Lanes:
     fn transpose10(rows: &[&[u32; 10]; LANES]) -> [Self; 10];
     /// Lanes whose bits (`self` read as `u32` patterns) ANDed with `mask` equal `value`.
     fn bits_eq(self, mask: u32, value: u32) -> Self::Mask;
+    /// `table[i]` in each lane, `i` the lane truncated to an integer and clamped into the
+    /// table: a lane that is negative, NaN or at least 2³¹ reads element 0, one at or past the
+    /// end the last element (or element 2³¹ − 1 of a longer table). An empty table gives zeros.
+    /// (On AVX2 a hardware gather: the texel reads of the shadow-map lookups, which as
+    /// scalar loads spent most of their time turning each lane into a checked index.)
+    fn gather(self, table: &[f32]) -> Self;
+}
+
+/// The element [`Lanes::gather`] reads for lane value `x` in a table whose last index is
+/// `last`.
+#[inline(always)]
+pub fn gather_index(x: f32, last: usize) -> usize {
+    // `x > -1` keeps the lanes that truncate to 0 or more; NaN fails both tests.
+    let i = if x > -1.0 && x < 2_147_483_648.0 {
+        x as usize
+    } else {
+        0
+    };
+    i.min(last)
 }
 
 /// Lanes holding finite values (`x · 0 = 0`: false for ±∞ and NaN).
@@ -327,6 +346,63 @@ mod tests {
             &mut want,
         );
         assert_eq!(out, want);
+    }
+
+    /// Index lanes of every kind [`Lanes::gather`] sees: in the table, past its end,
+    /// fractional, in (−1, 0), negative, NaN, infinite and beyond 2³¹.
+    fn gather_indices() -> [f32; LANES] {
+        [
+            0.0,
+            3.0,
+            6.0,
+            7.0,
+            2.75,
+            8.0,
+            1e9,
+            3e9,
+            -0.5,
+            -1.0,
+            -7.0,
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            5.0,
+            1.0,
+        ]
+    }
+
+    /// `gather` reads the elements `gather_index` names, on the portable lanes and (where the
+    /// CPU has AVX2) on AVX2; an empty table gives zeros.
+    #[test]
+    fn gather_clamps_into_the_table() {
+        let table: Vec<f32> = (0..8).map(|k| 10.0 + k as f32).collect();
+        let idx = gather_indices();
+        let want: [f32; LANES] = std::array::from_fn(|l| table[gather_index(idx[l], 7)]);
+        assert_eq!(
+            want,
+            [
+                10.0, 13.0, 16.0, 17.0, 12.0, 17.0, 17.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0,
+                15.0, 11.0
+            ]
+        );
+        let p = Portable::load(&idx);
+        assert_eq!(p.gather(&table).0, want);
+        assert_eq!(p.gather(&[]).0, [0.0; LANES]);
+        #[cfg(target_arch = "x86_64")]
+        if Level::detect() == Level::Avx2 {
+            /// # Safety
+            /// The CPU must support AVX2 and FMA.
+            #[target_feature(enable = "avx2,fma")]
+            unsafe fn run(idx: &[f32; LANES], table: &[f32]) -> [[f32; LANES]; 2] {
+                use super::avx2::Avx;
+                let a = Avx::load(idx);
+                [a.gather(table).to_array(), a.gather(&[]).to_array()]
+            }
+            // SAFETY: AVX2 and FMA were just detected.
+            let [got, empty] = unsafe { run(&idx, &table) };
+            assert_eq!(got, want);
+            assert_eq!(empty, [0.0; LANES]);
+        }
     }
 
     /// Sixteen ten-word records, every word distinct (some of them NaN or subnormal bit

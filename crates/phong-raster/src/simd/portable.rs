@@ -210,4 +210,12 @@ impl Lanes for Portable {
     fn bits_eq(self, mask: u32, value: u32) -> Self::Mask {
         PortableMask(self.0.map(|x| x.to_bits() & mask == value))
     }
+    #[inline(always)]
+    fn gather(self, table: &[f32]) -> Self {
+        let Some(last) = table.len().checked_sub(1) else {
+            return Portable([0.0; LANES]);
+        };
+        let last = last.min(i32::MAX as usize);
+        Portable(self.0.map(|x| table[super::gather_index(x, last)]))
+    }
 }
