@@ -27,7 +27,7 @@ pub(crate) const ROUND_OFFSET: f64 = (1u64 << 40) as f64;
 
 /// A vertex in the sample grid: position snapped to 1/256 sample, inverse view depth, and
 /// clip outcodes. `repr(C)`: the binning pass loads a vertex as one 16-byte vector
-/// ([`crate::geometry8`]).
+/// (`geometry8`, the AVX2 geometry stage).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[repr(C)]
 pub struct ScreenVertex {

@@ -291,9 +291,3 @@ pub fn resolve(
         write(px0, py0 + y as u32, row_buf);
     }
 }
-
-/// The lanes `l` and normals `n` of [`shade8`]'s visibility callback as arrays (for the
-/// per-lane shadow lookups).
-pub fn lanes_of<V: Lanes>(v: &V3<V>) -> [[f32; LANES]; 3] {
-    [v.x.to_array(), v.y.to_array(), v.z.to_array()]
-}
