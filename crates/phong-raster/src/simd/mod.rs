@@ -131,7 +131,7 @@ pub trait Lanes:
     /// table: a lane that is negative, NaN or at least 2³¹ reads element 0, one at or past the
     /// end the last element (or element 2³¹ − 1 of a longer table). An empty table gives zeros.
     /// (On AVX2 a hardware gather: the texel reads of the shadow-map lookups, which as
-    /// scalar loads spent most of their time turning each lane into a checked index.)
+    /// scalar loads spent much of their time turning each lane into a checked index.)
     fn gather(self, table: &[f32]) -> Self;
 }
 
