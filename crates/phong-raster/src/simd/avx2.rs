@@ -298,15 +298,14 @@ impl Lanes for Avx {
     }
     #[inline(always)]
     fn gather(self, table: &[f32]) -> Self {
-        let Some(last) = table.len().checked_sub(1) else {
+        let Some(last) = super::gather_last(table) else {
             return Avx::splat(0.0);
         };
-        let last = last.min(i32::MAX as usize) as i32;
         // SAFETY: see the module documentation. Every index is clamped into `0..=last`
         // (truncation gives `i32::MIN` for NaN and lanes beyond `i32`, which the `max` turns
         // into 0), so the gather reads inside `table`.
         unsafe {
-            let (zero, top) = (_mm256_setzero_si256(), _mm256_set1_epi32(last));
+            let (zero, top) = (_mm256_setzero_si256(), _mm256_set1_epi32(last as i32));
             let read = |x: __m256| {
                 let i = _mm256_min_epi32(_mm256_max_epi32(_mm256_cvttps_epi32(x), zero), top);
                 _mm256_i32gather_ps::<4>(table.as_ptr(), i)

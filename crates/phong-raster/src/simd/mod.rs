@@ -128,11 +128,18 @@ pub trait Lanes:
     /// Lanes whose bits (`self` read as `u32` patterns) ANDed with `mask` equal `value`.
     fn bits_eq(self, mask: u32, value: u32) -> Self::Mask;
     /// `table[i]` in each lane, `i` the lane truncated to an integer and clamped into the
-    /// table: a lane that is negative, NaN or at least 2³¹ reads element 0, one at or past the
-    /// end the last element (or element 2³¹ − 1 of a longer table). An empty table gives zeros.
+    /// table ([`gather_index`]): a lane that is negative, NaN or at least 2³¹ reads element 0,
+    /// one at or past the end the last element. An empty table gives zeros.
     /// (On AVX2 a hardware gather: the texel reads of the shadow-map lookups, which as
     /// scalar loads spent much of their time turning each lane into a checked index.)
     fn gather(self, table: &[f32]) -> Self;
+}
+
+/// The last index [`Lanes::gather`] may read in `table` (`None`: empty), capped at `i32::MAX`
+/// so that the AVX2 gather's `i32` indices hold it (no `f32` lane below 2³¹ reaches it).
+#[inline(always)]
+pub(crate) fn gather_last(table: &[f32]) -> Option<usize> {
+    Some(table.len().checked_sub(1)?.min(i32::MAX as usize))
 }
 
 /// The element [`Lanes::gather`] reads for lane value `x` in a table whose last index is

@@ -212,10 +212,9 @@ impl Lanes for Portable {
     }
     #[inline(always)]
     fn gather(self, table: &[f32]) -> Self {
-        let Some(last) = table.len().checked_sub(1) else {
+        let Some(last) = super::gather_last(table) else {
             return Portable([0.0; LANES]);
         };
-        let last = last.min(i32::MAX as usize);
         Portable(self.0.map(|x| table[super::gather_index(x, last)]))
     }
 }
