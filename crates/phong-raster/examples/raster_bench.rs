@@ -2,15 +2,18 @@
 //! `shared/bench`, laid out with `python3 scenes/gen_scenes.py && python3 scenes/to_toml.py`):
 //!
 //! ```text
-//! cargo run --release -p phong-raster --example raster_bench -- SCENE.toml [FRAMES] [THREADS] [OUT.ppm]
+//! cargo run --release -p phong-raster --example raster_bench -- SCENE.toml [FRAMES] [THREADS] [OUT.ppm] [--move-lights]
 //! ```
 //!
 //! Loads the scene with `phong_scene::load`, builds the rasterizer, renders 2 warm-up frames
 //! and then FRAMES frames (default 10) with `render_into` into the same image, and prints the
 //! median, minimum and mean milliseconds per frame. THREADS (default: all cores) sizes the
-//! rayon pool. OUT writes the last frame as a binary PPM.
+//! rayon pool. OUT writes the last frame as a binary PPM. `--move-lights` moves every point and
+//! spot light 0.01 along x (and turns directional lights a little) before each frame, through
+//! `set_scene`, as a viewer dragging lights does: with shadows on, every frame draws every
+//! light's shadow maps again.
 
-use phong_model::{Image, NoProgress, Renderer};
+use phong_model::{Image, Light, NoProgress, Renderer};
 use std::io::Write;
 use std::sync::Arc;
 use std::time::Instant;
@@ -40,7 +43,9 @@ fn cpu_ms() -> f64 {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Vec<String> = std::env::args().collect();
+    let mut args: Vec<String> = std::env::args().collect();
+    let move_lights = args.iter().any(|a| a == "--move-lights");
+    args.retain(|a| a != "--move-lights");
     let Some(path) = args.get(1) else {
         eprintln!("usage: raster_bench SCENE.toml [FRAMES] [THREADS] [OUT.ppm]");
         std::process::exit(2);
@@ -52,6 +57,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .build()?;
     let t = Instant::now();
     let loaded = phong_scene::load(std::path::Path::new(path), &Default::default())?;
+    let mut moving = loaded.scene.clone();
     let scene = Arc::new(loaded.scene);
     eprintln!(
         "loaded {path}: {} triangles, {} lights in {:.0} ms",
@@ -70,6 +76,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for k in 0..WARMUP_FRAMES + frames {
             if k == WARMUP_FRAMES {
                 cpu0 = cpu_ms();
+            }
+            if move_lights {
+                move_a_little(&mut moving.lights);
+                r.set_scene(Arc::new(moving.clone()))?;
             }
             let t = Instant::now();
             r.render_into(&mut image, &NoProgress)?;
@@ -99,4 +109,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         f.write_all(&image.to_rgb8(transform))?;
     }
     Ok(())
+}
+
+/// Moves point and spot lights 0.01 along x and turns directional lights by about 0.001 rad.
+fn move_a_little(lights: &mut [Light]) {
+    for l in lights {
+        match l {
+            Light::Point(p) => p.position.x += 0.01,
+            Light::Spot(s) => s.position.x += 0.01,
+            Light::Directional(d) => {
+                d.direction = (d.direction + glam::Vec3::new(0.001, 0.0, 0.0)).normalize()
+            }
+            Light::Ambient(_) => {}
+        }
+    }
 }

@@ -126,7 +126,7 @@ impl Geometry {
                     for (o, p) in out.chunks_exact_mut(8).zip(pos.chunks_exact(8)) {
                         let (o, p) = (o.try_into().unwrap(), p.try_into().unwrap());
                         // SAFETY: AVX2 was detected.
-                        unsafe { crate::geometry8::transform8(&m, planes, p, o) };
+                        unsafe { crate::geometry8::transform8::<false>(&m, planes, p, o) };
                     }
                     done = pos.len() / 8 * 8;
                 }

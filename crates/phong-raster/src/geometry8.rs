@@ -24,9 +24,10 @@ const _: () = assert!(SUBPIXEL_BITS == 8);
 
 /// Eight screen vertices from eight world positions: `out[k]` is what the scalar transform of
 /// the geometry stage makes of `pos[k]` (clip position `m · (p, 1)`, outcodes against
-/// `planes`, and the snapped screen vertex where none is set).
+/// `planes`, and the snapped screen vertex where none is set). Its depth key is `1/w`, or with
+/// `KEY_Z` `z · (1/w)` (an orthographic shadow map's, whose clip `z` is the key and `w` is 1).
 #[target_feature(enable = "avx2")]
-pub(crate) fn transform8(
+pub(crate) fn transform8<const KEY_Z: bool>(
     m: &Mat4,
     planes: &ClipPlanes,
     pos: &[Vec3; 8],
@@ -107,7 +108,12 @@ pub(crate) fn transform8(
     let keep = |v: __m256i| _mm256_and_si256(v, inside);
     let x = keep(fixed(_mm256_mul_ps(cx, inv_w)));
     let y = keep(fixed(_mm256_mul_ps(cy, inv_w)));
-    let key = keep(_mm256_castps_si256(inv_w));
+    let key = if KEY_Z {
+        _mm256_mul_ps(cz, inv_w)
+    } else {
+        inv_w
+    };
+    let key = keep(_mm256_castps_si256(key));
     // Back to 16-byte vertices: [x y key out] per vertex, the pairs (0, 4), (1, 5), … per
     // register.
     let xy_lo = _mm256_unpacklo_epi32(x, y);
@@ -515,7 +521,7 @@ mod tests {
             });
             let mut got = [ScreenVertex::default(); 8];
             // SAFETY: AVX2 was detected above.
-            unsafe { transform8(&m, &planes, &pos, &mut got) };
+            unsafe { transform8::<false>(&m, &planes, &pos, &mut got) };
             for (p, g) in pos.iter().zip(&got) {
                 let want = scalar_vertex(&m, &planes, *p);
                 inside += (want.outside == 0) as usize;

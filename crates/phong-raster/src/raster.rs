@@ -177,6 +177,14 @@ pub(crate) fn draw_with_ids(
     draw::<true>(v, id, cull_back, exact, t)
 }
 
+/// [`draw_triangle`] into a depth-only target (a shadow map), always inlined: for the map's
+/// eight-at-a-time drawing ([`crate::raster8::draw8`]), which draws its larger triangles so.
+#[inline(always)]
+pub(crate) fn draw_depth(v: &[ScreenVertex; 3], t: &mut TileTarget) {
+    debug_assert!(t.ids.is_empty());
+    draw::<false>(v, 0, false, false, t)
+}
+
 #[inline(always)]
 fn draw<const IDS: bool>(
     v: &[ScreenVertex; 3],

@@ -14,7 +14,9 @@
 //! all so). `tests` compares the two buffer for buffer.
 
 use crate::geometry8::{corner, extent8, first_sample8, lanes_i32, last_sample8, Extent8};
-use crate::raster::{draw_with_ids, ScreenVertex, TileTarget, SMALL_BOX, SUBPIXEL_BITS};
+use crate::raster::{
+    draw_depth, draw_with_ids, ScreenVertex, TileTarget, SMALL_BOX, SUBPIXEL_BITS,
+};
 use std::arch::x86_64::*;
 
 // The shifts below are written for 8 subpixel bits.
@@ -38,14 +40,16 @@ unsafe fn lanes_f(v: __m256) -> [f32; 8] {
 /// Draws the first `n` of the eight triangles `tris` (vertex indices into `vertices`, all
 /// inside the guard band, as binned) with ids `ids` into `t`, in order: the same writes as
 /// [`draw_with_ids`]`(&v, id, false, true, t)` for each in turn (no culling; the weights are
-/// the triangle's own).
+/// the triangle's own). With `IDS` false it draws into a depth-only target (a shadow map:
+/// `t.ids` and `t.bary` empty, `ids` unread) the keys that
+/// [`crate::raster::draw_triangle`]`(&v, 0, false, false, t)` draws.
 ///
 /// Returns how many were drawn in lanes (the others by [`draw_with_ids`], or not at all where
 /// they certainly draw nothing): for tests.
 ///
 /// (A target-feature function: calling it is `unsafe` where AVX2 is not known to be available.)
 #[target_feature(enable = "avx2")]
-pub(crate) fn draw8(
+pub(crate) fn draw8<const IDS: bool>(
     tris: &[[u32; 3]; 8],
     ids: &[u32; 8],
     n: usize,
@@ -107,7 +111,7 @@ pub(crate) fn draw8(
     let scalar_bits = live & !in_lanes_bits & !nothing_bits;
     if in_lanes_bits == 0 {
         // Larger triangles (a sphere mesh's): the set-up of the samples would go unused.
-        draw_scalar(tris, ids, scalar_bits, vertices, t);
+        draw_scalar::<IDS>(tris, ids, scalar_bits, vertices, t);
         return 0;
     }
     // Edge k runs from vertex k to vertex k+1; its function at the box's first sample, its
@@ -183,12 +187,14 @@ pub(crate) fn draw8(
             _mm256_mul_ps(w(0), keys[2]),
         );
         key[step] = unsafe { lanes_f(_mm256_mul_ps(sum, inv_area)) };
-        let (eu, ev) = (pick(swapped, e[0], e[2]), pick(swapped, e[2], e[0]));
-        let weight = |e: __m256i, b: __m256i, scale| {
-            _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_sub_epi32(e, b)), scale)
-        };
-        u[step] = unsafe { lanes_f(weight(eu, bu, su)) };
-        v[step] = unsafe { lanes_f(weight(ev, bv, sv)) };
+        if IDS {
+            let (eu, ev) = (pick(swapped, e[0], e[2]), pick(swapped, e[2], e[0]));
+            let weight = |e: __m256i, b: __m256i, scale| {
+                _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_sub_epi32(e, b)), scale)
+            };
+            u[step] = unsafe { lanes_f(weight(eu, bu, su)) };
+            v[step] = unsafe { lanes_f(weight(ev, bv, sv)) };
+        }
         at[step] = unsafe { lanes_i32(idx) };
         // The next sample: one right, or the next row's first where this one ends a row.
         let next = _mm256_add_epi32(col, s(1));
@@ -212,6 +218,12 @@ pub(crate) fn draw8(
                 // The depth test as selects, not a branch (its outcome is a coin toss where
                 // a hilly mesh overlaps itself). (A NaN key fails it, as it must.)
                 let pass = k > t.depth[i];
+                if !IDS {
+                    if pass {
+                        t.depth[i] = k;
+                    }
+                    continue;
+                }
                 let keep = (pass as u32).wrapping_sub(1);
                 let (d, old_id, b) = (t.depth[i], t.ids[i], t.bary[i]);
                 let pick = |new: f32, old: f32| {
@@ -222,7 +234,7 @@ pub(crate) fn draw8(
                 t.bary[i] = [pick(u[step][lane], b[0]), pick(v[step][lane], b[1])];
             }
         } else if scalar_bits & bit != 0 {
-            draw_scalar(tris, ids, bit, vertices, t);
+            draw_scalar::<IDS>(tris, ids, bit, vertices, t);
         }
     }
     in_lanes_bits.count_ones()
@@ -230,7 +242,7 @@ pub(crate) fn draw8(
 
 /// Draws the triangles of `tris` whose bits `lanes` has the scalar way, in order.
 #[inline(always)]
-fn draw_scalar(
+fn draw_scalar<const IDS: bool>(
     tris: &[[u32; 3]; 8],
     ids: &[u32; 8],
     mut lanes: u32,
@@ -241,7 +253,11 @@ fn draw_scalar(
         let lane = lanes.trailing_zeros() as usize;
         lanes &= lanes - 1;
         let tri = tris[lane].map(|i| vertices[i as usize]);
-        draw_with_ids(&tri, ids[lane], false, true, t);
+        if IDS {
+            draw_with_ids(&tri, ids[lane], false, true, t);
+        } else {
+            draw_depth(&tri, t);
+        }
     }
 }
 
@@ -354,7 +370,8 @@ mod tests {
                         ids[k] = 1 + (start + k) as u32;
                     }
                     // SAFETY: AVX2 was detected above.
-                    in_lanes += unsafe { draw8(&batch, &ids, count, &vertices, &mut target) };
+                    in_lanes +=
+                        unsafe { draw8::<true>(&batch, &ids, count, &vertices, &mut target) };
                 }
                 if len < 64 {
                     // The one-by-one buffers drew all 64: draw the rest the scalar way.

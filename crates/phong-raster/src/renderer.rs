@@ -421,7 +421,7 @@ fn draw_binned_avx2(data: &SceneData, geometry: &Geometry, t: usize, target: &mu
         for &e in &chunk.bins[t] {
             if e & CLIPPED != 0 {
                 if n > 0 {
-                    crate::raster8::draw8(&tris, &ids, n, verts, target);
+                    crate::raster8::draw8::<true>(&tris, &ids, n, verts, target);
                     n = 0;
                 }
                 draw_clipped(data, chunk, e, target);
@@ -442,7 +442,7 @@ fn draw_binned_avx2(data: &SceneData, geometry: &Geometry, t: usize, target: &mu
             ids[n] = data.id_of(Primitive::Triangle(e));
             n += 1;
             if n == 8 {
-                crate::raster8::draw8(&tris, &ids, n, verts, target);
+                crate::raster8::draw8::<true>(&tris, &ids, n, verts, target);
                 n = 0;
             }
         }
@@ -450,7 +450,7 @@ fn draw_binned_avx2(data: &SceneData, geometry: &Geometry, t: usize, target: &mu
     if n > 0 {
         // The lanes past `n` hold earlier triangles' indices or zeros (vertex 0 exists: a
         // triangle was binned): valid, and not drawn.
-        crate::raster8::draw8(&tris, &ids, n, verts, target);
+        crate::raster8::draw8::<true>(&tris, &ids, n, verts, target);
     }
 }
 

@@ -1,16 +1,19 @@
 //! One shadow map: the depth of the nearest bounded surface (mesh or sphere) along each texel's
 //! ray from the light, rasterized like the camera's view — triangles through the same fixed-point
-//! rasterizer, spheres ray-cast per texel — and the filtered lookup that turns it into a light's
-//! visibility at a point, one point at a time ([`Map::visibility`]) or sixteen in lanes
+//! rasterizer (on AVX2 the geometry stage's eight-lane transform and the visibility pass's
+//! eight-at-a-time drawing, depth only), cluster by cluster ([`super::clusters`]), spheres
+//! ray-cast per texel — and the filtered lookup that turns it into a light's visibility at a
+//! point, one point at a time ([`Map::visibility`]) or sixteen in lanes
 //! ([`Map::visibility_lanes`], the shading pass's: the same operations, the same bits).
 
+use super::clusters::{Cluster, Clusters, MAX_TRIANGLES, MAX_VERTICES};
 use crate::clip::ClipPlanes;
-use crate::raster::{draw_triangle, ScreenVertex, TileTarget, OUT_NEAR, SUBPIXEL_BITS};
+use crate::raster::{draw_depth, ScreenVertex, TileTarget, OUT_GUARD, OUT_NEAR, SUBPIXEL_BITS};
 use crate::scene_data::SceneData;
-use crate::simd::{finite, LaneMask, Lanes, V3};
+use crate::simd::{finite, LaneMask, Lanes, Level, V3};
 use crate::surface::ray_sphere_hit;
 use crate::tiles::TileRect;
-use glam::Vec3;
+use glam::{Mat4, Vec3, Vec4};
 use phong_model::raster_plan::Projection;
 
 /// The receiver is moved this many texels along its normal before the lookup (normal-offset
@@ -38,14 +41,36 @@ pub struct Map {
 }
 
 impl Map {
-    /// Renders every mesh and sphere of `data` into a new `size × size` map.
-    pub fn render(data: &SceneData, proj: Projection, size: u32) -> Map {
+    /// Renders every mesh and sphere of `data` (its triangles cut into `clusters`) into a new
+    /// `size × size` map.
+    pub fn render(data: &SceneData, clusters: &Clusters, proj: Projection, size: u32) -> Map {
+        Map::render_at(Level::detect(), data, clusters, proj, size)
+    }
+
+    /// [`Map::render`] on SIMD level `level`. Clusters whose box lies beyond one of the map's
+    /// planes are skipped; the others' vertices go through the geometry stage's transform and
+    /// their triangles through the visibility pass's drawing, depth only — on AVX2 eight at a
+    /// time, computing the portable path's bits, so that both levels give the same map.
+    pub fn render_at(
+        level: Level,
+        data: &SceneData,
+        clusters: &Clusters,
+        proj: Projection,
+        size: u32,
+    ) -> Map {
         let mut map = Map {
             proj,
             size,
             depth: vec![proj.empty_key(); size as usize * size as usize],
         };
-        let clip: Vec<glam::Vec4> = data.positions.iter().map(|&p| proj.clip(p, size)).collect();
+        let ortho = matches!(proj, Projection::Ortho { .. });
+        let m = clip_matrix(&proj, size);
+        // An orthographic map covers the scene's bounds (its `w` is 1, its keys `z`): its
+        // near plane is `w ≥ 0`, which every vertex passes.
+        let (planes, znear) = match proj {
+            Projection::Ortho { .. } => (ClipPlanes::new(0.0, size, size), f32::NEG_INFINITY),
+            Projection::Persp { znear, .. } => (ClipPlanes::new(znear, size, size), znear),
+        };
         let rect = TileRect {
             x0: 0,
             y0: 0,
@@ -58,54 +83,60 @@ impl Map {
             ids: &mut [],
             bary: &mut [],
         };
-        match proj {
-            Projection::Ortho { .. } => {
-                // The map covers the scene's bounds, so no vertex needs clipping.
-                let verts: Vec<ScreenVertex> = clip.iter().map(screen).collect();
-                for tri in &data.triangles {
-                    let v = tri.map(|k| verts[k as usize]);
-                    draw_triangle(&v, 0, false, false, &mut target);
+        let mut verts = [ScreenVertex::default(); MAX_VERTICES];
+        let mut codes = [0u8; MAX_VERTICES];
+        // The depth test keeps the larger key, so the order triangles are drawn in does not
+        // change the map.
+        for cluster in &clusters.list {
+            if beyond_a_plane(&m, cluster, znear, size) {
+                continue;
+            }
+            let (global, tris) = clusters.parts(cluster);
+            let n = global.len();
+            map_vertices(
+                level,
+                &m,
+                &planes,
+                ortho,
+                &data.positions,
+                global,
+                size,
+                &mut verts,
+                &mut codes,
+            );
+            let verts = &verts[..n];
+            // Which triangles to draw unclipped (no vertex with a clip code, and not all beyond
+            // one side of the map: no texel centre in the box) and which to clip (not wholly
+            // nearer than the near plane, which clips to nothing), listed without branches:
+            // most of a cluster that reaches into a cube face lies off it or behind it, so
+            // these tests are coin tosses.
+            let (mut unclipped, mut clipped) = ([[0u32; 3]; MAX_TRIANGLES], [0u8; MAX_TRIANGLES]);
+            let (mut n_draw, mut n_clip) = (0, 0);
+            for (k, tri) in tris.iter().enumerate() {
+                let [a, b, c] = tri.map(|v| codes[v as usize]);
+                let (any, all) = (a | b | c, a & b & c);
+                let draw = any & CLIP_CODES == 0 && all == 0;
+                let clip = !ortho && any & CLIP_CODES != 0 && all & OUT_NEAR as u8 == 0;
+                unclipped[n_draw] = tri.map(u32::from);
+                n_draw += draw as usize;
+                clipped[n_clip] = k as u8;
+                n_clip += clip as usize;
+            }
+            if level == Level::Avx2 {
+                for run in unclipped[..n_draw].chunks(8) {
+                    let batch = std::array::from_fn(|i| run[i.min(run.len() - 1)]);
+                    draw_batch(&batch, run.len(), verts, &mut target);
+                }
+            } else {
+                for tri in &unclipped[..n_draw] {
+                    draw_depth(&tri.map(|v| verts[v as usize]), &mut target);
                 }
             }
-            Projection::Persp { znear, .. } => {
-                let planes = ClipPlanes::new(znear, size, size);
-                // Each vertex's outcode (high bits) or, where it has none, its screen position
-                // and the sides of the map it lies beyond (low bits); only triangles of vertices
-                // without outcodes use screen positions, so the others get none (about half of
-                // a scene lies behind any one cube face). Most of a scene lies off any one face
-                // or behind it: a triangle beyond one side has no texel centre in its box, and
-                // one wholly nearer than the near plane clips to nothing — both are skipped
-                // here, where drawing or clipping them would write nothing.
-                let edge = (size as i32) << SUBPIXEL_BITS;
-                let (codes, verts): (Vec<u8>, Vec<ScreenVertex>) = clip
-                    .iter()
-                    .map(|c| match planes.outcode(*c) {
-                        0 => {
-                            let v = screen(c);
-                            let sides = (v.x < 0) as u8
-                                | ((v.x > edge) as u8) << 1
-                                | ((v.y < 0) as u8) << 2
-                                | ((v.y > edge) as u8) << 3;
-                            (sides, v)
-                        }
-                        out => ((out as u8) << 4, ScreenVertex::default()),
-                    })
-                    .unzip();
-                let near = (OUT_NEAR as u8) << 4;
-                for tri in &data.triangles {
-                    let [a, b, c] = tri.map(|k| codes[k as usize]);
-                    if (a | b | c) >> 4 == 0 {
-                        if a & b & c == 0 {
-                            let v = tri.map(|k| verts[k as usize]);
-                            draw_triangle(&v, 0, false, false, &mut target);
-                        }
-                    } else if a & b & c & near == 0 {
-                        let c = tri.map(|k| clip[k as usize]);
-                        planes.clip(c, &mut |piece| {
-                            draw_triangle(&piece, 0, false, false, &mut target)
-                        });
-                    }
-                }
+            for &k in &clipped[..n_clip] {
+                // In the clip space of the transform.
+                let c = tris[k as usize]
+                    .map(|v| m * data.positions[global[v as usize] as usize].extend(1.0));
+                planes.clip(c, &mut |piece| draw_depth(&piece, &mut target));
             }
         }
         for s in &data.spheres {
@@ -291,9 +322,305 @@ fn inside<V: Lanes>(t: V, last: V) -> V::Mask {
     !t.lt(V::splat(0.0)) & !t.gt(last)
 }
 
-/// The screen vertex of clip-space point `c` (in front of the near plane, inside the guard band).
+/// The clip codes of a map vertex ([`OUT_NEAR`], [`OUT_GUARD`]) in its code byte; the bits
+/// from [`SIDE_SHIFT`] up say which sides of the map a vertex without them lies beyond.
+const CLIP_CODES: u8 = (OUT_NEAR | OUT_GUARD) as u8;
+/// Where the side bits start: left, right, top, bottom.
+const SIDE_SHIFT: u8 = 4;
+
+/// The CPU rasterizer's clip space of a map ([`Projection::clip`]) as a matrix, for the
+/// geometry stage's transform (`m · (p, 1)`, with glam's order of operations).
+fn clip_matrix(proj: &Projection, size: u32) -> Mat4 {
+    // Rows r of the map's clip coordinates `r · (p − o)`, as columns of a matrix with the
+    // translation `−r · o` in its last column.
+    let rows = |r: [Vec3; 3], w: Option<Vec3>, o: Vec3| {
+        let w_row = w.unwrap_or(Vec3::ZERO);
+        let t = |v: Vec3| -v.dot(o);
+        Mat4::from_cols(
+            Vec4::new(r[0].x, r[1].x, r[2].x, w_row.x),
+            Vec4::new(r[0].y, r[1].y, r[2].y, w_row.y),
+            Vec4::new(r[0].z, r[1].z, r[2].z, w_row.z),
+            Vec4::new(t(r[0]), t(r[1]), t(r[2]), w.map_or(1.0, t)),
+        )
+    };
+    match *proj {
+        Projection::Ortho {
+            origin,
+            s,
+            u,
+            f,
+            scale,
+            ..
+        } => rows([s * scale, -u * scale, -f], None, origin),
+        Projection::Persp {
+            eye,
+            s,
+            u,
+            f,
+            tan_half,
+            ..
+        } => {
+            let c = 0.5 * size as f32;
+            let k = c / tan_half;
+            // (c·z + k·x, c·z − k·y, 1, z) of (x, y, z) = (r·s, r·u, r·f): the third row is
+            // the constant 1 (a zero row, translation 1).
+            let x = f * c + s * k;
+            let y = f * c - u * k;
+            let mut m = rows([x, y, Vec3::ZERO], Some(f), eye);
+            m.w_axis.z = 1.0;
+            m
+        }
+    }
+}
+
+/// Whether every corner of `cluster`'s box lies beyond one plane of the map by a margin (two
+/// texels beyond a side, or nearer than half of `znear`; `−∞` for none): then none of its
+/// triangles can reach a texel centre, whatever the rounding of its vertices.
+fn beyond_a_plane(m: &Mat4, cluster: &Cluster, znear: f32, size: u32) -> bool {
+    let (lo, hi) = (cluster.lo, cluster.hi);
+    let edge = size as f32 + 2.0;
+    let mut beyond = 0x1f;
+    for k in 0..8 {
+        let p = Vec3::new(
+            if k & 1 == 0 { lo.x } else { hi.x },
+            if k & 2 == 0 { lo.y } else { hi.y },
+            if k & 4 == 0 { lo.z } else { hi.z },
+        );
+        let c = *m * p.extend(1.0);
+        let out = (c.x + 2.0 * c.w < 0.0) as u32
+            | ((c.x > edge * c.w) as u32) << 1
+            | ((c.y + 2.0 * c.w < 0.0) as u32) << 2
+            | ((c.y > edge * c.w) as u32) << 3
+            | ((c.w < 0.5 * znear) as u32) << 4;
+        beyond &= out;
+        if beyond == 0 {
+            return false;
+        }
+    }
+    true
+}
+
+/// The screen vertices on the map of the positions `global` picks (at most [`MAX_VERTICES`])
+/// into `out` — the geometry stage's transform by `m` (eight at a time on AVX2, the same bits),
+/// the key `1/w` or (`ortho`) `z` — and their code bytes into `codes`: the clip codes, or the
+/// sides of the `size × size` map beyond which a vertex without them lies.
+#[allow(clippy::too_many_arguments)]
 #[inline]
-fn screen(c: &glam::Vec4) -> ScreenVertex {
-    let inv_w = 1.0 / c.w;
-    ScreenVertex::new(c.x * inv_w, c.y * inv_w, c.z * inv_w)
+fn map_vertices(
+    level: Level,
+    m: &Mat4,
+    planes: &ClipPlanes,
+    ortho: bool,
+    positions: &[Vec3],
+    global: &[u32],
+    size: u32,
+    out: &mut [ScreenVertex; MAX_VERTICES],
+    codes: &mut [u8; MAX_VERTICES],
+) {
+    let n = global.len();
+    let mut done = 0;
+    #[cfg(target_arch = "x86_64")]
+    if level == Level::Avx2 {
+        // Eight at a time; the last group repeats its last vertex.
+        for (g, o) in global.chunks(8).zip(out.chunks_exact_mut(8)) {
+            let p: [Vec3; 8] = std::array::from_fn(|i| positions[g[i.min(g.len() - 1)] as usize]);
+            let o = o.try_into().unwrap();
+            // SAFETY: `Level::Avx2` is detected only where the CPU has AVX2.
+            unsafe {
+                if ortho {
+                    crate::geometry8::transform8::<true>(m, planes, &p, o)
+                } else {
+                    crate::geometry8::transform8::<false>(m, planes, &p, o)
+                }
+            };
+        }
+        done = n;
+    }
+    let _ = level;
+    for (o, &g) in out[done..n].iter_mut().zip(&global[done..]) {
+        let c = *m * positions[g as usize].extend(1.0);
+        let inv_w = 1.0 / c.w;
+        let outside = planes.outcode(c);
+        *o = if outside == 0 {
+            let key = if ortho { c.z * inv_w } else { inv_w };
+            ScreenVertex::new(c.x * inv_w, c.y * inv_w, key)
+        } else {
+            ScreenVertex {
+                outside,
+                ..ScreenVertex::default()
+            }
+        };
+    }
+    let edge = (size as i32) << SUBPIXEL_BITS;
+    for (c, v) in codes.iter_mut().zip(&out[..n]) {
+        let sides = (v.x < 0) as u8
+            | ((v.x > edge) as u8) << 1
+            | ((v.y < 0) as u8) << 2
+            | ((v.y > edge) as u8) << 3;
+        *c = if v.outside == 0 {
+            sides << SIDE_SHIFT
+        } else {
+            v.outside as u8
+        };
+    }
+}
+
+/// Draws the first `n` triangles of `batch` into the depth-only `target` (AVX2 only).
+#[inline]
+fn draw_batch(batch: &[[u32; 3]; 8], n: usize, verts: &[ScreenVertex], target: &mut TileTarget) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: batches are made only on `Level::Avx2`, detected where the CPU has AVX2.
+    unsafe {
+        crate::raster8::draw8::<false>(batch, &[0; 8], n, verts, target);
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (batch, n, verts, target);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_rng::Rng;
+    use phong_model::raster_plan::{LightPlan, ShadowPlan};
+    use phong_model::{DirectionalLight, Light, Material, Mesh, Object, PointLight, Scene};
+    use std::sync::Arc;
+
+    /// A bumpy grid of small triangles, a few large and long thin ones, and a fan around the
+    /// point light (triangles that cross its cube faces' near planes and the faces' seams).
+    fn scene() -> SceneData {
+        let mut s = Scene::default();
+        s.materials.push(Material::default());
+        let mut m = Mesh {
+            name: "test".into(),
+            ..Mesh::default()
+        };
+        let mut rng = Rng(0x51ed_2701_9b3c_44a7);
+        let mut f = |lo: f32, hi: f32| lo + (hi - lo) * (rng.next() % 1_000_001) as f32 * 1e-6;
+        let n = 80;
+        for j in 0..=n {
+            for i in 0..=n {
+                let (x, z) = (i as f32 * 0.15 - 6.0, j as f32 * 0.15 - 6.0);
+                m.positions.push(Vec3::new(x, f(0.0, 0.4), z));
+            }
+        }
+        for j in 0..n {
+            for i in 0..n {
+                let a = (j * (n + 1) + i) as u32;
+                let (b, c, d) = (a + 1, a + n as u32 + 2, a + n as u32 + 1);
+                m.triangles.push([a, b, c]);
+                m.triangles.push([a, c, d]);
+            }
+        }
+        let tri = |m: &mut Mesh, v: [Vec3; 3]| {
+            let k = m.positions.len() as u32;
+            m.positions.extend(v);
+            m.triangles.push([k, k + 1, k + 2]);
+        };
+        let light = Vec3::new(0.5, 3.0, 2.0);
+        for _ in 0..200 {
+            // Large, thin and around-the-light triangles.
+            let c = Vec3::new(f(-5.0, 5.0), f(0.5, 4.0), f(-5.0, 5.0));
+            let d = |f: &mut dyn FnMut(f32, f32) -> f32, r: f32| {
+                Vec3::new(f(-r, r), f(-r, r), f(-r, r))
+            };
+            tri(&mut m, [c, c + d(&mut f, 3.0), c + d(&mut f, 3.0)]);
+            tri(&mut m, [c, c + d(&mut f, 0.02), c + d(&mut f, 4.0)]);
+            let l = light + d(&mut f, 0.3);
+            tri(&mut m, [l, l + d(&mut f, 1.5), l + d(&mut f, 1.5)]);
+        }
+        m.normals = vec![Vec3::Y; m.positions.len()];
+        m.triangle_materials = vec![0; m.triangles.len()];
+        s.objects.push(Object::Mesh(Arc::new(m)));
+        s.lights = vec![
+            Light::Directional(DirectionalLight::new(Vec3::new(-0.4, -1.0, -0.3))),
+            Light::Point(PointLight::new(light)),
+        ];
+        SceneData::new(Arc::new(s)).expect("the scene is valid")
+    }
+
+    /// The map of every triangle drawn one by one — no clusters skipped, no triangle skipped
+    /// for lying beyond a side, every one with a clip code clipped — as depths' bits.
+    fn reference(data: &SceneData, proj: Projection, size: u32) -> Vec<u32> {
+        let ortho = matches!(proj, Projection::Ortho { .. });
+        let m = clip_matrix(&proj, size);
+        let planes = match proj {
+            Projection::Ortho { .. } => ClipPlanes::new(0.0, size, size),
+            Projection::Persp { znear, .. } => ClipPlanes::new(znear, size, size),
+        };
+        let mut depth = vec![proj.empty_key(); (size * size) as usize];
+        let mut t = TileTarget {
+            rect: TileRect {
+                x0: 0,
+                y0: 0,
+                x1: size,
+                y1: size,
+            },
+            depth: &mut depth,
+            ids: &mut [],
+            bary: &mut [],
+        };
+        for tri in &data.triangles {
+            let c = tri.map(|k| m * data.positions[k as usize].extend(1.0));
+            if c.iter().all(|&c| planes.outcode(c) == 0) {
+                let v = c.map(|c| {
+                    let inv_w = 1.0 / c.w;
+                    let key = if ortho { c.z * inv_w } else { inv_w };
+                    ScreenVertex::new(c.x * inv_w, c.y * inv_w, key)
+                });
+                draw_depth(&v, &mut t);
+            } else {
+                planes.clip(c, &mut |piece| draw_depth(&piece, &mut t));
+            }
+        }
+        depth
+            .iter()
+            .map(|&k| proj.depth_of_key(k).to_bits())
+            .collect()
+    }
+
+    /// Maps drawn on AVX2 — vertices eight at a time, triangles by the eight-lane depth-only
+    /// drawing — and on the portable path hold the very keys (as bits) of drawing every
+    /// triangle one by one (so skipping clusters and triangles beyond the map changes
+    /// nothing), for an orthographic map and a cube's six perspective faces at two sizes; and
+    /// they hold something (a fifth of the directional map, some of every face).
+    #[test]
+    fn avx2_draws_the_portable_map() {
+        if Level::detect() != Level::Avx2 {
+            return;
+        }
+        let data = scene();
+        let clusters = Clusters::new(&data);
+        let plan = ShadowPlan::for_lights(&data.scene.lights, data.bounds);
+        let mut checked = 0;
+        for p in &plan.lights {
+            // An orthographic projection is made for its map's side; a face's for any.
+            let (projs, sizes) = match p {
+                LightPlan::Single(proj) => (vec![*proj], vec![plan.single_size]),
+                LightPlan::Cube { faces, .. } => (faces.to_vec(), vec![256, plan.face_size]),
+                LightPlan::None => (vec![], vec![]),
+            };
+            let single = matches!(p, LightPlan::Single(_));
+            for size in sizes {
+                for &proj in &projs {
+                    let a = Map::render_at(Level::Avx2, &data, &clusters, proj, size);
+                    let b = Map::render_at(Level::Portable, &data, &clusters, proj, size);
+                    let bits = |m: &Map| m.depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+                    assert!(bits(&a) == bits(&b), "{proj:?} at {size}");
+                    assert!(
+                        bits(&b) == reference(&data, proj, size),
+                        "{proj:?} at {size}"
+                    );
+                    let drawn = a.depth.iter().filter(|d| d.is_finite()).count();
+                    let texels = (size * size) as usize;
+                    if single {
+                        assert!(drawn > texels / 5, "{drawn} of {texels}: {proj:?}");
+                    } else {
+                        assert!(drawn > 0, "nothing drawn: {proj:?}");
+                    }
+                    checked += 1;
+                }
+            }
+        }
+        assert_eq!(checked, 13);
+    }
 }

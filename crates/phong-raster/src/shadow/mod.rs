@@ -22,16 +22,19 @@
 //! turned, a new cone) are drawn again — orbiting the camera or editing one light of a viewer's
 //! scene does not redraw every light's maps.
 
+pub mod clusters;
 pub mod map;
 
 use crate::scene_data::SceneData;
 use crate::shade8::Geom8;
 use crate::simd::{LaneMask, Lanes, V3};
+use clusters::Clusters;
 use glam::Vec3;
 use map::Map;
 use phong_model::raster_plan::{LightPlan, ShadowPlan};
 use phong_model::Light;
 use rayon::prelude::*;
+use std::sync::Arc;
 
 /// Shadow-ray offset scale: points move `1e-4·max(1, |p|∞)` along the normal before the exact
 /// plane test, as the tracer offsets its shadow rays.
@@ -62,6 +65,9 @@ pub struct ShadowMaps {
     planes: Vec<(Vec3, Vec3)>,
     /// Every light's position or direction, for the plane test.
     sources: Vec<Source>,
+    /// The meshes' triangles in clusters, for drawing maps (made with the first maps drawn,
+    /// kept for the same objects).
+    clusters: Option<Arc<Clusters>>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -95,6 +101,7 @@ impl ShadowMaps {
                 (p, side)
             })
             .collect();
+        let old_clusters = old.as_ref().and_then(|o| o.clusters.clone());
         let mut kept: Vec<Option<((LightPlan, u32), LightMaps)>> = match old {
             Some(old) => old
                 .drawn_for
@@ -123,6 +130,12 @@ impl ShadowMaps {
                 LightPlan::Cube { .. } => 6,
             })
             .sum();
+        let clusters = match old_clusters {
+            None if drawn > 0 => Some(Arc::new(Clusters::new(data))),
+            kept => kept,
+        };
+        let empty = Clusters::default();
+        let clusters_ref = clusters.as_deref().unwrap_or(&empty);
         let lights = drawn_for
             .par_iter()
             .zip(reused)
@@ -130,12 +143,12 @@ impl ShadowMaps {
                 (Some(maps), _) => maps,
                 (None, LightPlan::None) => LightMaps::None,
                 (None, LightPlan::Single(proj)) => {
-                    LightMaps::Single(Map::render(data, *proj, *side))
+                    LightMaps::Single(Map::render(data, clusters_ref, *proj, *side))
                 }
                 (None, LightPlan::Cube { position, faces }) => {
                     let faces: Vec<Map> = faces
                         .par_iter()
-                        .map(|&proj| Map::render(data, proj, *side))
+                        .map(|&proj| Map::render(data, clusters_ref, proj, *side))
                         .collect();
                     match <[Map; 6]>::try_from(faces) {
                         Ok(faces) => LightMaps::Cube {
@@ -164,6 +177,7 @@ impl ShadowMaps {
             drawn,
             planes: data.planes.iter().map(|p| (p.point, p.normal)).collect(),
             sources,
+            clusters,
         }
     }
 
