@@ -47,7 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let move_lights = args.iter().any(|a| a == "--move-lights");
     args.retain(|a| a != "--move-lights");
     let Some(path) = args.get(1) else {
-        eprintln!("usage: raster_bench SCENE.toml [FRAMES] [THREADS] [OUT.ppm]");
+        eprintln!("usage: raster_bench SCENE.toml [FRAMES] [THREADS] [OUT.ppm] [--move-lights]");
         std::process::exit(2);
     };
     let frames: usize = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(10);

@@ -177,8 +177,9 @@ pub(crate) fn draw_with_ids(
     draw::<true>(v, id, cull_back, exact, t)
 }
 
-/// [`draw_triangle`] into a depth-only target (a shadow map), always inlined: for the map's
-/// eight-at-a-time drawing ([`crate::raster8::draw8`]), which draws its larger triangles so.
+/// [`draw_triangle`] into a depth-only target (a shadow map), always inlined: how a map draws
+/// its triangles one by one (the portable path, clipped pieces, and the larger triangles of
+/// the eight-at-a-time drawing, [`crate::raster8::draw8`]).
 #[inline(always)]
 pub(crate) fn draw_depth(v: &[ScreenVertex; 3], t: &mut TileTarget) {
     debug_assert!(t.ids.is_empty());

@@ -44,8 +44,8 @@ unsafe fn lanes_f(v: __m256) -> [f32; 8] {
 /// `t.ids` and `t.bary` empty, `ids` unread) the keys that
 /// [`crate::raster::draw_triangle`]`(&v, 0, false, false, t)` draws.
 ///
-/// Returns how many were drawn in lanes (the others by [`draw_with_ids`], or not at all where
-/// they certainly draw nothing): for tests.
+/// Returns how many were drawn in lanes (the others by [`draw_with_ids`], or with `IDS` false
+/// [`draw_depth`], or not at all where they certainly draw nothing): for tests.
 ///
 /// (A target-feature function: calling it is `unsafe` where AVX2 is not known to be available.)
 #[target_feature(enable = "avx2")]

@@ -13,6 +13,10 @@ pub const MAX_VERTICES: usize = 64;
 /// The most triangles of a cluster.
 pub const MAX_TRIANGLES: usize = 128;
 
+// Local indices and counts are bytes, and vertices are transformed eight at a time.
+const _: () =
+    assert!(MAX_VERTICES <= 255 && MAX_TRIANGLES <= 255 && MAX_VERTICES.is_multiple_of(8));
+
 /// One cluster: ranges of [`Clusters::vertices`] and [`Clusters::triangles`], and its box.
 #[derive(Clone, Copy, Debug)]
 pub struct Cluster {

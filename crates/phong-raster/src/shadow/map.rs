@@ -63,10 +63,18 @@ impl Map {
             size,
             depth: vec![proj.empty_key(); size as usize * size as usize],
         };
+        // A level this CPU lacks (a caller's choice) falls back to the portable path.
+        let level = if level == Level::detect() {
+            level
+        } else {
+            Level::Portable
+        };
         let ortho = matches!(proj, Projection::Ortho { .. });
-        let m = clip_matrix(&proj, size);
+        let space = MapSpace::new(&proj, size);
         // An orthographic map covers the scene's bounds (its `w` is 1, its keys `z`): its
-        // near plane is `w ≥ 0`, which every vertex passes.
+        // near plane is `w ≥ 0`, and no vertex of the scene lies beyond its guard band, so no
+        // vertex gets a clip code (and none is clipped: `ClipPlanes::clip` makes keys of
+        // `1/w`, a perspective map's).
         let (planes, znear) = match proj {
             Projection::Ortho { .. } => (ClipPlanes::new(0.0, size, size), f32::NEG_INFINITY),
             Projection::Persp { znear, .. } => (ClipPlanes::new(znear, size, size), znear),
@@ -88,14 +96,14 @@ impl Map {
         // The depth test keeps the larger key, so the order triangles are drawn in does not
         // change the map.
         for cluster in &clusters.list {
-            if beyond_a_plane(&m, cluster, znear, size) {
+            if beyond_a_plane(&space, cluster, znear, size) {
                 continue;
             }
             let (global, tris) = clusters.parts(cluster);
             let n = global.len();
             map_vertices(
                 level,
-                &m,
+                &space,
                 &planes,
                 ortho,
                 &data.positions,
@@ -116,6 +124,10 @@ impl Map {
                 let [a, b, c] = tri.map(|v| codes[v as usize]);
                 let (any, all) = (a | b | c, a & b & c);
                 let draw = any & CLIP_CODES == 0 && all == 0;
+                debug_assert!(
+                    !ortho || any & CLIP_CODES == 0,
+                    "an orthographic map's vertex clipped"
+                );
                 let clip = !ortho && any & CLIP_CODES != 0 && all & OUT_NEAR as u8 == 0;
                 unclipped[n_draw] = tri.map(u32::from);
                 n_draw += draw as usize;
@@ -135,7 +147,7 @@ impl Map {
             for &k in &clipped[..n_clip] {
                 // In the clip space of the transform.
                 let c = tris[k as usize]
-                    .map(|v| m * data.positions[global[v as usize] as usize].extend(1.0));
+                    .map(|v| space.clip(data.positions[global[v as usize] as usize]));
                 planes.clip(c, &mut |piece| draw_depth(&piece, &mut target));
             }
         }
@@ -328,55 +340,72 @@ const CLIP_CODES: u8 = (OUT_NEAR | OUT_GUARD) as u8;
 /// Where the side bits start: left, right, top, bottom.
 const SIDE_SHIFT: u8 = 4;
 
-/// The CPU rasterizer's clip space of a map ([`Projection::clip`]) as a matrix, for the
-/// geometry stage's transform (`m · (p, 1)`, with glam's order of operations).
-fn clip_matrix(proj: &Projection, size: u32) -> Mat4 {
-    // Rows r of the map's clip coordinates `r · (p − o)`, as columns of a matrix with the
-    // translation `−r · o` in its last column.
-    let rows = |r: [Vec3; 3], w: Option<Vec3>, o: Vec3| {
-        let w_row = w.unwrap_or(Vec3::ZERO);
-        let t = |v: Vec3| -v.dot(o);
-        Mat4::from_cols(
-            Vec4::new(r[0].x, r[1].x, r[2].x, w_row.x),
-            Vec4::new(r[0].y, r[1].y, r[2].y, w_row.y),
-            Vec4::new(r[0].z, r[1].z, r[2].z, w_row.z),
-            Vec4::new(t(r[0]), t(r[1]), t(r[2]), w.map_or(1.0, t)),
-        )
-    };
-    match *proj {
-        Projection::Ortho {
-            origin,
-            s,
-            u,
-            f,
-            scale,
-            ..
-        } => rows([s * scale, -u * scale, -f], None, origin),
-        Projection::Persp {
-            eye,
-            s,
-            u,
-            f,
-            tan_half,
-            ..
-        } => {
-            let c = 0.5 * size as f32;
-            let k = c / tan_half;
-            // (c·z + k·x, c·z − k·y, 1, z) of (x, y, z) = (r·s, r·u, r·f): the third row is
-            // the constant 1 (a zero row, translation 1).
-            let x = f * c + s * k;
-            let y = f * c - u * k;
-            let mut m = rows([x, y, Vec3::ZERO], Some(f), eye);
-            m.w_axis.z = 1.0;
-            m
+/// The CPU rasterizer's clip space of a map ([`Projection::clip`]) in the form the geometry
+/// stage's transform takes: a matrix `m` (no translation) applied to `p − origin` (the light's
+/// position, or the corner of an orthographic map), with glam's order of operations. Taking the
+/// origin off first, as `Projection::clip` does, keeps the precision of a scene far from the
+/// world's origin.
+#[derive(Clone, Copy, Debug)]
+struct MapSpace {
+    m: Mat4,
+    origin: Vec3,
+}
+
+impl MapSpace {
+    fn new(proj: &Projection, size: u32) -> MapSpace {
+        // Rows r of the clip coordinates `r · (p − origin)` as the columns of a matrix; `w` is
+        // the fourth row, or the constant 1.
+        let rows = |r: [Vec3; 3], w: Option<Vec3>| {
+            let w_row = w.unwrap_or(Vec3::ZERO);
+            Mat4::from_cols(
+                Vec4::new(r[0].x, r[1].x, r[2].x, w_row.x),
+                Vec4::new(r[0].y, r[1].y, r[2].y, w_row.y),
+                Vec4::new(r[0].z, r[1].z, r[2].z, w_row.z),
+                Vec4::new(0.0, 0.0, 0.0, if w.is_some() { 0.0 } else { 1.0 }),
+            )
+        };
+        match *proj {
+            Projection::Ortho {
+                origin,
+                s,
+                u,
+                f,
+                scale,
+                ..
+            } => MapSpace {
+                m: rows([s * scale, -u * scale, -f], None),
+                origin,
+            },
+            Projection::Persp {
+                eye,
+                s,
+                u,
+                f,
+                tan_half,
+                ..
+            } => {
+                let c = 0.5 * size as f32;
+                let k = c / tan_half;
+                // (c·z + k·x, c·z − k·y, 1, z) of (x, y, z) = (r·s, r·u, r·f): the third row is
+                // the constant 1 (a zero row, translation 1).
+                let mut m = rows([f * c + s * k, f * c - u * k, Vec3::ZERO], Some(f));
+                m.w_axis.z = 1.0;
+                MapSpace { m, origin: eye }
+            }
         }
+    }
+
+    /// The clip coordinates of world point `p`.
+    #[inline]
+    fn clip(&self, p: Vec3) -> Vec4 {
+        self.m * (p - self.origin).extend(1.0)
     }
 }
 
 /// Whether every corner of `cluster`'s box lies beyond one plane of the map by a margin (two
 /// texels beyond a side, or nearer than half of `znear`; `−∞` for none): then none of its
 /// triangles can reach a texel centre, whatever the rounding of its vertices.
-fn beyond_a_plane(m: &Mat4, cluster: &Cluster, znear: f32, size: u32) -> bool {
+fn beyond_a_plane(space: &MapSpace, cluster: &Cluster, znear: f32, size: u32) -> bool {
     let (lo, hi) = (cluster.lo, cluster.hi);
     let edge = size as f32 + 2.0;
     let mut beyond = 0x1f;
@@ -386,7 +415,7 @@ fn beyond_a_plane(m: &Mat4, cluster: &Cluster, znear: f32, size: u32) -> bool {
             if k & 2 == 0 { lo.y } else { hi.y },
             if k & 4 == 0 { lo.z } else { hi.z },
         );
-        let c = *m * p.extend(1.0);
+        let c = space.clip(p);
         let out = (c.x + 2.0 * c.w < 0.0) as u32
             | ((c.x > edge * c.w) as u32) << 1
             | ((c.y + 2.0 * c.w < 0.0) as u32) << 2
@@ -408,7 +437,7 @@ fn beyond_a_plane(m: &Mat4, cluster: &Cluster, znear: f32, size: u32) -> bool {
 #[inline]
 fn map_vertices(
     level: Level,
-    m: &Mat4,
+    space: &MapSpace,
     planes: &ClipPlanes,
     ortho: bool,
     positions: &[Vec3],
@@ -418,19 +447,21 @@ fn map_vertices(
     codes: &mut [u8; MAX_VERTICES],
 ) {
     let n = global.len();
+    #[cfg_attr(not(target_arch = "x86_64"), allow(unused_mut))]
     let mut done = 0;
     #[cfg(target_arch = "x86_64")]
     if level == Level::Avx2 {
         // Eight at a time; the last group repeats its last vertex.
         for (g, o) in global.chunks(8).zip(out.chunks_exact_mut(8)) {
-            let p: [Vec3; 8] = std::array::from_fn(|i| positions[g[i.min(g.len() - 1)] as usize]);
+            let p: [Vec3; 8] =
+                std::array::from_fn(|i| positions[g[i.min(g.len() - 1)] as usize] - space.origin);
             let o = o.try_into().unwrap();
             // SAFETY: `Level::Avx2` is detected only where the CPU has AVX2.
             unsafe {
                 if ortho {
-                    crate::geometry8::transform8::<true>(m, planes, &p, o)
+                    crate::geometry8::transform8::<true>(&space.m, planes, &p, o)
                 } else {
-                    crate::geometry8::transform8::<false>(m, planes, &p, o)
+                    crate::geometry8::transform8::<false>(&space.m, planes, &p, o)
                 }
             };
         }
@@ -438,7 +469,7 @@ fn map_vertices(
     }
     let _ = level;
     for (o, &g) in out[done..n].iter_mut().zip(&global[done..]) {
-        let c = *m * positions[g as usize].extend(1.0);
+        let c = space.clip(positions[g as usize]);
         let inv_w = 1.0 / c.w;
         let outside = planes.outcode(c);
         *o = if outside == 0 {
@@ -542,7 +573,7 @@ mod tests {
     /// for lying beyond a side, every one with a clip code clipped — as depths' bits.
     fn reference(data: &SceneData, proj: Projection, size: u32) -> Vec<u32> {
         let ortho = matches!(proj, Projection::Ortho { .. });
-        let m = clip_matrix(&proj, size);
+        let space = MapSpace::new(&proj, size);
         let planes = match proj {
             Projection::Ortho { .. } => ClipPlanes::new(0.0, size, size),
             Projection::Persp { znear, .. } => ClipPlanes::new(znear, size, size),
@@ -560,7 +591,7 @@ mod tests {
             bary: &mut [],
         };
         for tri in &data.triangles {
-            let c = tri.map(|k| m * data.positions[k as usize].extend(1.0));
+            let c = tri.map(|k| space.clip(data.positions[k as usize]));
             if c.iter().all(|&c| planes.outcode(c) == 0) {
                 let v = c.map(|c| {
                     let inv_w = 1.0 / c.w;
@@ -578,16 +609,14 @@ mod tests {
             .collect()
     }
 
-    /// Maps drawn on AVX2 — vertices eight at a time, triangles by the eight-lane depth-only
-    /// drawing — and on the portable path hold the very keys (as bits) of drawing every
-    /// triangle one by one (so skipping clusters and triangles beyond the map changes
-    /// nothing), for an orthographic map and a cube's six perspective faces at two sizes; and
-    /// they hold something (a fifth of the directional map, some of every face).
+    /// Maps drawn on the portable path and (where the CPU has it) on AVX2 — vertices eight at
+    /// a time, triangles by the eight-lane depth-only drawing — hold the very keys (as bits)
+    /// of drawing every triangle one by one (so skipping clusters and triangles beyond the map
+    /// changes nothing), for an orthographic map and a cube's six perspective faces at two
+    /// sizes; and they hold something (a fifth of the directional map, some of every face).
     #[test]
-    fn avx2_draws_the_portable_map() {
-        if Level::detect() != Level::Avx2 {
-            return;
-        }
+    fn lanes_and_portable_draw_the_reference_map() {
+        let avx2 = Level::detect() == Level::Avx2;
         let data = scene();
         let clusters = Clusters::new(&data);
         let plan = ShadowPlan::for_lights(&data.scene.lights, data.bounds);
@@ -602,15 +631,15 @@ mod tests {
             let single = matches!(p, LightPlan::Single(_));
             for size in sizes {
                 for &proj in &projs {
-                    let a = Map::render_at(Level::Avx2, &data, &clusters, proj, size);
-                    let b = Map::render_at(Level::Portable, &data, &clusters, proj, size);
+                    let want = reference(&data, proj, size);
                     let bits = |m: &Map| m.depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
-                    assert!(bits(&a) == bits(&b), "{proj:?} at {size}");
-                    assert!(
-                        bits(&b) == reference(&data, proj, size),
-                        "{proj:?} at {size}"
-                    );
-                    let drawn = a.depth.iter().filter(|d| d.is_finite()).count();
+                    let b = Map::render_at(Level::Portable, &data, &clusters, proj, size);
+                    assert!(bits(&b) == want, "portable: {proj:?} at {size}");
+                    if avx2 {
+                        let a = Map::render_at(Level::Avx2, &data, &clusters, proj, size);
+                        assert!(bits(&a) == want, "AVX2: {proj:?} at {size}");
+                    }
+                    let drawn = b.depth.iter().filter(|d| d.is_finite()).count();
                     let texels = (size * size) as usize;
                     if single {
                         assert!(drawn > texels / 5, "{drawn} of {texels}: {proj:?}");
@@ -622,5 +651,48 @@ mod tests {
             }
         }
         assert_eq!(checked, 13);
+    }
+
+    /// The map's clip space agrees with [`Projection::clip`] to within rounding of the
+    /// distance from the light (or the map's corner), near the origin and for a scene and a
+    /// light 10⁴ units away from it.
+    #[test]
+    fn map_space_is_the_projections_clip_space() {
+        let mut rng = Rng(0x0000_ddb1_a5e5);
+        let mut f = |lo: f32, hi: f32| lo + (hi - lo) * (rng.next() % 1_000_001) as f32 * 1e-6;
+        for offset in [Vec3::ZERO, Vec3::new(1e4, -3e3, 7e3)] {
+            let lights = [
+                Light::Directional(DirectionalLight::new(Vec3::new(-0.4, -1.0, -0.3))),
+                Light::Point(PointLight::new(offset + Vec3::new(0.5, 3.0, 2.0))),
+            ];
+            let bounds = Some((offset - Vec3::splat(6.0), offset + Vec3::splat(6.0)));
+            let plan = ShadowPlan::for_lights(&lights, bounds);
+            for p in &plan.lights {
+                let (projs, size) = match p {
+                    LightPlan::Single(proj) => (vec![*proj], plan.single_size),
+                    LightPlan::Cube { faces, .. } => (faces.to_vec(), plan.face_size),
+                    LightPlan::None => continue,
+                };
+                for proj in projs {
+                    let space = MapSpace::new(&proj, size);
+                    for _ in 0..200 {
+                        let q = offset + Vec3::new(f(-6.0, 6.0), f(-6.0, 6.0), f(-6.0, 6.0));
+                        let (got, want) = (space.clip(q), proj.clip(q, size));
+                        // Screen positions within 1/100 texel (half a unit or more in front
+                        // of the light), keys within 1e-5 relative.
+                        let (gx, gy) = (got.x / got.w, got.y / got.w);
+                        let (wx, wy) = (want.x / want.w, want.y / want.w);
+                        if want.w > 0.5 {
+                            assert!((gx - wx).abs() < 1e-2 && (gy - wy).abs() < 1e-2, "{q}");
+                        }
+                        let (gk, wk) = (got.z / got.w, want.z / want.w);
+                        assert!(
+                            (gk - wk).abs() <= 1e-5 * wk.abs().max(1.0),
+                            "{q}: {gk} {wk}"
+                        );
+                    }
+                }
+            }
+        }
     }
 }

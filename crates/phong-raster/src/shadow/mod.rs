@@ -136,6 +136,10 @@ impl ShadowMaps {
         };
         let empty = Clusters::default();
         let clusters_ref = clusters.as_deref().unwrap_or(&empty);
+        debug_assert!(
+            drawn == 0 || clusters_ref.triangles.len() == data.triangles.len(),
+            "clusters kept for other objects"
+        );
         let lights = drawn_for
             .par_iter()
             .zip(reused)
