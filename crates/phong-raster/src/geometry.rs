@@ -132,19 +132,28 @@ impl Geometry {
                 }
                 let _ = simd;
                 for (o, p) in out[done..].iter_mut().zip(&pos[done..]) {
-                    let c = m * p.extend(1.0);
-                    let inv_w = 1.0 / c.w;
-                    let outside = planes.outcode(c);
-                    *o = if outside == 0 {
-                        ScreenVertex::new(c.x * inv_w, c.y * inv_w, inv_w)
-                    } else {
-                        ScreenVertex {
-                            outside,
-                            ..ScreenVertex::default()
-                        }
-                    };
+                    *o = screen_vertex::<false>(m * p.extend(1.0), planes);
                 }
             });
+    }
+}
+
+/// The geometry stage's screen vertex of clip-space point `c`: its outcodes against `planes`
+/// and, where it has none, its snapped position `(x/w, y/w)` and depth key `1/w` (or with
+/// `KEY_Z` `z · (1/w)`, an orthographic shadow map's). [`crate::geometry8::transform8`] computes
+/// the same bits eight at a time.
+#[inline]
+pub(crate) fn screen_vertex<const KEY_Z: bool>(c: glam::Vec4, planes: &ClipPlanes) -> ScreenVertex {
+    let inv_w = 1.0 / c.w;
+    let outside = planes.outcode(c);
+    if outside == 0 {
+        let key = if KEY_Z { c.z * inv_w } else { inv_w };
+        ScreenVertex::new(c.x * inv_w, c.y * inv_w, key)
+    } else {
+        ScreenVertex {
+            outside,
+            ..ScreenVertex::default()
+        }
     }
 }
 

@@ -456,17 +456,7 @@ mod tests {
 
     /// The scalar transform of the geometry stage, for one position.
     fn scalar_vertex(m: &Mat4, planes: &ClipPlanes, p: Vec3) -> ScreenVertex {
-        let c = *m * p.extend(1.0);
-        let inv_w = 1.0 / c.w;
-        let outside = planes.outcode(c);
-        if outside == 0 {
-            ScreenVertex::new(c.x * inv_w, c.y * inv_w, inv_w)
-        } else {
-            ScreenVertex {
-                outside,
-                ..ScreenVertex::default()
-            }
-        }
+        crate::geometry::screen_vertex::<false>(*m * p.extend(1.0), planes)
     }
 
     /// Random positions around and behind a camera — in view, beyond the guard band, behind

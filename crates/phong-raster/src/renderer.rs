@@ -127,11 +127,7 @@ impl Rasterizer {
     /// this CPU lacks falls back to [`Level::Portable`]. (The geometry stage keeps the best
     /// level: its eight-lane steps compute the scalar bits exactly.)
     pub fn set_level(&mut self, level: Level) {
-        self.level = if level == Level::detect() {
-            level
-        } else {
-            Level::Portable
-        };
+        self.level = level.supported();
     }
 }
 

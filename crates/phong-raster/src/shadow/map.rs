@@ -8,6 +8,7 @@
 
 use super::clusters::{Cluster, Clusters, MAX_TRIANGLES, MAX_VERTICES};
 use crate::clip::ClipPlanes;
+use crate::geometry::screen_vertex;
 use crate::raster::{draw_depth, ScreenVertex, TileTarget, OUT_GUARD, OUT_NEAR, SUBPIXEL_BITS};
 use crate::scene_data::SceneData;
 use crate::simd::{finite, LaneMask, Lanes, Level, V3};
@@ -64,11 +65,7 @@ impl Map {
             depth: vec![proj.empty_key(); size as usize * size as usize],
         };
         // A level this CPU lacks (a caller's choice) falls back to the portable path.
-        let level = if level == Level::detect() {
-            level
-        } else {
-            Level::Portable
-        };
+        let level = level.supported();
         let ortho = matches!(proj, Projection::Ortho { .. });
         let space = MapSpace::new(&proj, size);
         // An orthographic map covers the scene's bounds (its `w` is 1, its keys `z`): its
@@ -470,16 +467,10 @@ fn map_vertices(
     let _ = level;
     for (o, &g) in out[done..n].iter_mut().zip(&global[done..]) {
         let c = space.clip(positions[g as usize]);
-        let inv_w = 1.0 / c.w;
-        let outside = planes.outcode(c);
-        *o = if outside == 0 {
-            let key = if ortho { c.z * inv_w } else { inv_w };
-            ScreenVertex::new(c.x * inv_w, c.y * inv_w, key)
+        *o = if ortho {
+            screen_vertex::<true>(c, planes)
         } else {
-            ScreenVertex {
-                outside,
-                ..ScreenVertex::default()
-            }
+            screen_vertex::<false>(c, planes)
         };
     }
     let edge = (size as i32) << SUBPIXEL_BITS;
@@ -592,12 +583,14 @@ mod tests {
         };
         for tri in &data.triangles {
             let c = tri.map(|k| space.clip(data.positions[k as usize]));
-            if c.iter().all(|&c| planes.outcode(c) == 0) {
-                let v = c.map(|c| {
-                    let inv_w = 1.0 / c.w;
-                    let key = if ortho { c.z * inv_w } else { inv_w };
-                    ScreenVertex::new(c.x * inv_w, c.y * inv_w, key)
-                });
+            let v = c.map(|c| {
+                if ortho {
+                    screen_vertex::<true>(c, &planes)
+                } else {
+                    screen_vertex::<false>(c, &planes)
+                }
+            });
+            if v.iter().all(|v| v.outside == 0) {
                 draw_depth(&v, &mut t);
             } else {
                 planes.clip(c, &mut |piece| draw_depth(&piece, &mut t));

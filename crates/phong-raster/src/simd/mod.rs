@@ -45,6 +45,15 @@ impl Level {
         }
         Level::Portable
     }
+
+    /// `self` where this CPU has it, else [`Level::Portable`] (a caller's choice of level).
+    pub fn supported(self) -> Level {
+        if self == Level::detect() {
+            self
+        } else {
+            Level::Portable
+        }
+    }
 }
 
 /// The number of lanes: 16 samples are shaded at a time (on AVX2, in two registers).
