@@ -296,27 +296,53 @@ impl Map {
         let last = V::splat(size - 1.0);
         let (in_x0, in_x1) = (inside(x0, last), inside(x1, last));
         let (in_y0, in_y1) = (inside(y0, last), inside(y1, last));
-        let (ix0, ix1) = (x0.max(zero).min(last), x1.max(zero).min(last));
         let (iy0, iy1) = (y0.max(zero).min(last), y1.max(zero).min(last));
-        let top = self.tap(ix0, iy0, in_x0 & in_y0, z, bias) * (one - fx)
-            + self.tap(ix1, iy0, in_x1 & in_y0, z, bias) * fx;
-        let bottom = self.tap(ix0, iy1, in_x0 & in_y1, z, bias) * (one - fx)
-            + self.tap(ix1, iy1, in_x1 & in_y1, z, bias) * fx;
+        // The texels of columns x0 and x1 (clamped into the map) on rows iy0 and iy1. Exact
+        // indices: below 2²⁴ for maps of at most 4096 texels a side.
+        let side = V::splat(self.size as f32);
+        let ((d00, d10), (d01, d11)) = if self.size >= 2 {
+            // One pair a row, from column bx = x0 clamped into [0, last − 1]: texels bx and
+            // bx + 1, the same texels as two reads. Column x0 is the pair's first unless x0 is
+            // the last column; x1 the second unless x0 is −1 (x1 is then column 0). (No
+            // closures or array maps here: they would not be inlined into the AVX2 code.)
+            let bx = x0.max(zero).min(last - one);
+            let (at_end, before) = (x0.eq(last), x0.lt(zero));
+            let (a0, b0) = (iy0 * side + bx).gather_pairs(&self.depth);
+            let (a1, b1) = (iy1 * side + bx).gather_pairs(&self.depth);
+            (
+                (V::select(at_end, b0, a0), V::select(before, a0, b0)),
+                (V::select(at_end, b1, a1), V::select(before, a1, b1)),
+            )
+        } else {
+            let (ix0, ix1) = (x0.max(zero).min(last), x1.max(zero).min(last));
+            let (r0, r1) = (iy0 * side, iy1 * side);
+            (
+                (
+                    (r0 + ix0).gather(&self.depth),
+                    (r0 + ix1).gather(&self.depth),
+                ),
+                (
+                    (r1 + ix0).gather(&self.depth),
+                    (r1 + ix1).gather(&self.depth),
+                ),
+            )
+        };
+        let top =
+            tap(d00, in_x0 & in_y0, z, bias) * (one - fx) + tap(d10, in_x1 & in_y0, z, bias) * fx;
+        let bottom =
+            tap(d01, in_x0 & in_y1, z, bias) * (one - fx) + tap(d11, in_x1 & in_y1, z, bias) * fx;
         V::select(ok, top * (one - fy) + bottom * fy, one)
     }
+}
 
-    /// One filter tap of [`Map::visibility_lanes`]: 1 where texel `(ix, iy)` (clamped into the
-    /// map) lets depth `z` through with `bias`, or where the tap is not `valid` (off the map).
-    #[inline(always)]
-    fn tap<V: Lanes>(&self, ix: V, iy: V, valid: V::Mask, z: V, bias: V) -> V {
-        let (zero, one) = (V::splat(0.0), V::splat(1.0));
-        // Exact: the index is below 2²⁴ for maps of at most 4096 texels a side (and inside the
-        // map: `ix`, `iy` are clamped to it).
-        let occ = (iy * V::splat(self.size as f32) + ix).gather(&self.depth);
-        // `z <= occ + bias`, false for NaN.
-        let through = super::ge(occ + bias, z);
-        V::select(valid & through, one, V::select(valid, zero, one))
-    }
+/// One filter tap of [`Map::visibility_lanes`]: 1 where the texel's depth `occ` lets depth `z`
+/// through with `bias`, or where the tap is not `valid` (off the map).
+#[inline(always)]
+fn tap<V: Lanes>(occ: V, valid: V::Mask, z: V, bias: V) -> V {
+    let (zero, one) = (V::splat(0.0), V::splat(1.0));
+    // `z <= occ + bias`, false for NaN.
+    let through = super::ge(occ + bias, z);
+    V::select(valid & through, one, V::select(valid, zero, one))
 }
 
 /// [`Projection::texel_size`] of a perspective map in lanes, by its operations.
@@ -687,5 +713,77 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Lookups of [`Map::visibility_lanes`] for points whose filters reach every column and
+    /// row of a small map, its first and last included and one past each side: sixteen
+    /// lanes at a time (portable, and AVX2 where the CPU has it) give the scalar
+    /// [`Map::visibility`]'s bits. The map holds random depths, so a filter that read a
+    /// neighbouring texel instead of its own would change the partly lit results.
+    #[test]
+    fn lanes_read_the_edge_texels() {
+        use crate::simd::portable::Portable;
+        use crate::simd::{LaneMask, Lanes, LANES, V3};
+
+        fn lanes<V: Lanes>(map: &Map, p: &[Vec3; LANES]) -> [f32; LANES] {
+            let v3 = |f: &dyn Fn(&Vec3) -> f32| V::from_fn(|l| f(&p[l]));
+            let p = V3 {
+                x: v3(&|v| v.x),
+                y: v3(&|v| v.y),
+                z: v3(&|v| v.z),
+            };
+            let n = V3::splat(Vec3::ZERO);
+            map.visibility_lanes::<V>(&p, &n, V::Mask::from_bools([true; LANES]))
+                .to_array()
+        }
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2,fma")]
+        fn lanes_avx2(map: &Map, p: &[Vec3; LANES]) -> [f32; LANES] {
+            lanes::<crate::simd::avx2::Avx>(map, p)
+        }
+
+        let mut rng = Rng(0x51_7cc1_b727_220a);
+        let avx2 = Level::detect() == Level::Avx2;
+        let mut partial = 0;
+        // A map of one texel reads its taps one by one, not in pairs.
+        for size in [8u32, 2, 1] {
+            let mut unit = || (rng.next() % 1_000_000) as f32 * 1e-6;
+            // Texel (x, y) of point p is (p.x, −p.y), its depth p.z (an ortho map one unit a
+            // texel; the lookups' normals are zero, so the points are not offset).
+            let map = Map {
+                proj: Projection::Ortho {
+                    origin: Vec3::ZERO,
+                    s: Vec3::X,
+                    u: Vec3::Y,
+                    f: Vec3::Z,
+                    scale: 1.0,
+                    range: 10.0,
+                },
+                size,
+                depth: (0..size * size).map(|_| 2.0 * unit()).collect(),
+            };
+            for round in 0..400 {
+                // Filters from one texel before the first column (row) to the last.
+                let p: [Vec3; LANES] = std::array::from_fn(|l| {
+                    let x0 = ((round * LANES + l) % (size as usize + 2)) as f32 - 1.0;
+                    let y0 = ((round + l * 3) % (size as usize + 2)) as f32 - 1.0;
+                    Vec3::new(x0 + 0.5 + unit(), -(y0 + 0.5 + unit()), 2.0 * unit())
+                });
+                let want: [u32; LANES] =
+                    std::array::from_fn(|l| map.visibility(p[l], Vec3::ZERO).to_bits());
+                partial += want
+                    .iter()
+                    .filter(|&&v| v != 0f32.to_bits() && v != 1f32.to_bits())
+                    .count();
+                let bits = |a: [f32; LANES]| a.map(f32::to_bits);
+                assert_eq!(bits(lanes::<Portable>(&map, &p)), want, "portable: {p:?}");
+                #[cfg(target_arch = "x86_64")]
+                if avx2 {
+                    // SAFETY: AVX2 and FMA were detected.
+                    assert_eq!(bits(unsafe { lanes_avx2(&map, &p) }), want, "AVX2: {p:?}");
+                }
+            }
+        }
+        assert!(partial > 400 * LANES / 8, "{partial} partly lit lookups");
     }
 }

@@ -132,6 +132,67 @@ impl LaneMask for AvxMask {
     }
 }
 
+/// The lanes truncated to `i32` and clamped into `[zero, top]` (NaN and lanes beyond `i32`
+/// truncate to `i32::MIN`, which the `max` turns into 0).
+///
+/// # Safety
+/// AVX2 must be available.
+#[inline(always)]
+unsafe fn clamp_index(x: __m256, zero: __m256i, top: __m256i) -> __m256i {
+    // SAFETY: the caller's contract.
+    unsafe { _mm256_min_epi32(_mm256_max_epi32(_mm256_cvttps_epi32(x), zero), top) }
+}
+
+/// Eight `i32` lanes (non-negative) as an array.
+///
+/// # Safety
+/// AVX must be available.
+#[inline(always)]
+unsafe fn lanes_u32(v: __m256i) -> [u32; 8] {
+    let mut k = [0u32; 8];
+    // SAFETY: `k` holds eight u32; AVX is available (the caller's contract).
+    unsafe { _mm256_storeu_si256(k.as_mut_ptr().cast(), v) };
+    k
+}
+
+/// `t[i]` for the eight indices `i`: eight scalar loads.
+///
+/// # Safety
+/// AVX2 must be available, and `t` readable at every `i`.
+#[inline(always)]
+unsafe fn read8(t: *const f32, i: __m256i) -> __m256 {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let k = lanes_u32(i);
+        let at = |l: usize| *t.add(k[l] as usize);
+        _mm256_setr_ps(at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7))
+    }
+}
+
+/// `(t[i], t[i + 1])` for the eight indices `i`: one 8-byte load each.
+///
+/// # Safety
+/// AVX2 must be available, and `t` readable at every `i` and `i + 1`.
+#[inline(always)]
+unsafe fn read_pairs8(t: *const f32, i: __m256i) -> (__m256, __m256) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let k = lanes_u32(i);
+        let pair = |l: usize| t.add(k[l] as usize).cast::<i64>().read_unaligned();
+        // Lanes 0–3's pairs, then 4–7's: (a0 b0 a1 b1 a2 b2 a3 b3), (a4 b4 …).
+        let q0 = _mm256_castsi256_ps(_mm256_setr_epi64x(pair(0), pair(1), pair(2), pair(3)));
+        let q1 = _mm256_castsi256_ps(_mm256_setr_epi64x(pair(4), pair(5), pair(6), pair(7)));
+        // The shuffles pick within 128-bit halves, (a0 a1 a4 a5 | a2 a3 a6 a7): the 64-bit
+        // permutation (0 2 1 3) puts them in order.
+        let a = _mm256_shuffle_ps::<0x88>(q0, q1);
+        let b = _mm256_shuffle_ps::<0xDD>(q0, q1);
+        (
+            _mm256_castpd_ps(_mm256_permute4x64_pd::<0xD8>(_mm256_castps_pd(a))),
+            _mm256_castpd_ps(_mm256_permute4x64_pd::<0xD8>(_mm256_castps_pd(b))),
+        )
+    }
+}
+
 impl Lanes for Avx {
     type Mask = AvxMask;
     #[inline(always)]
@@ -303,14 +364,30 @@ impl Lanes for Avx {
         };
         // SAFETY: see the module documentation. Every index is clamped into `0..=last`
         // (truncation gives `i32::MIN` for NaN and lanes beyond `i32`, which the `max` turns
-        // into 0), so the gather reads inside `table`.
+        // into 0), so every read is inside `table`.
         unsafe {
             let (zero, top) = (_mm256_setzero_si256(), _mm256_set1_epi32(last as i32));
-            let read = |x: __m256| {
-                let i = _mm256_min_epi32(_mm256_max_epi32(_mm256_cvttps_epi32(x), zero), top);
-                _mm256_i32gather_ps::<4>(table.as_ptr(), i)
-            };
-            Avx(read(self.0), read(self.1))
+            // Eight scalar loads, not `vgatherdps`: Zen 1 runs a gather as dozens of
+            // micro-ops (a shadowed spheres_k8 frame 10 % slower with it).
+            let t = table.as_ptr();
+            Avx(
+                read8(t, clamp_index(self.0, zero, top)),
+                read8(t, clamp_index(self.1, zero, top)),
+            )
+        }
+    }
+    #[inline(always)]
+    fn gather_pairs(self, table: &[f32]) -> (Self, Self) {
+        let Some(last) = super::gather_pairs_last(table) else {
+            return (Avx::splat(0.0), Avx::splat(0.0));
+        };
+        // SAFETY: see the module documentation. Every index is clamped into `0..=last` as in
+        // `gather`, and `last + 1` is in `table`: each 8-byte read is inside it.
+        unsafe {
+            let (zero, top) = (_mm256_setzero_si256(), _mm256_set1_epi32(last as i32));
+            let (a0, b0) = read_pairs8(table.as_ptr(), clamp_index(self.0, zero, top));
+            let (a1, b1) = read_pairs8(table.as_ptr(), clamp_index(self.1, zero, top));
+            (Avx(a0, a1), Avx(b0, b1))
         }
     }
     #[inline(always)]

@@ -139,9 +139,15 @@ pub trait Lanes:
     /// `table[i]` in each lane, `i` the lane truncated to an integer and clamped into the
     /// table ([`gather_index`]): a lane that is negative, NaN or at least 2³¹ reads element 0,
     /// one at or past the end the last element. An empty table gives zeros.
-    /// (On AVX2 a hardware gather: the texel reads of the shadow-map lookups, which as
-    /// scalar loads spent much of their time turning each lane into a checked index.)
+    /// (The texel reads of the shadow-map lookups. On AVX2 the indices are converted and
+    /// clamped in lanes, then read by scalar loads: a lane-by-lane checked `usize` index cost
+    /// more than the reads, and Zen 1's `vgatherdps` more than eight loads.)
     fn gather(self, table: &[f32]) -> Self;
+    /// `(table[i], table[i + 1])` in each lane: two neighbouring elements, `i` the lane
+    /// truncated and clamped as [`Lanes::gather`] does, into `0..=len − 2` ([`gather_index`]
+    /// with that last index). A table of fewer than two elements gives zeros. (The shadow
+    /// maps' filter reads a texel and its right neighbour: one 8-byte load a lane.)
+    fn gather_pairs(self, table: &[f32]) -> (Self, Self);
 }
 
 /// The last index [`Lanes::gather`] may read in `table` (`None`: empty), capped at `i32::MAX`
@@ -149,6 +155,13 @@ pub trait Lanes:
 #[inline(always)]
 pub(crate) fn gather_last(table: &[f32]) -> Option<usize> {
     Some(table.len().checked_sub(1)?.min(i32::MAX as usize))
+}
+
+/// The last index [`Lanes::gather_pairs`] may read a pair from (`None`: fewer than two
+/// elements), capped like [`gather_last`].
+#[inline(always)]
+pub(crate) fn gather_pairs_last(table: &[f32]) -> Option<usize> {
+    Some(table.len().checked_sub(2)?.min(i32::MAX as usize))
 }
 
 /// The element [`Lanes::gather`] reads for lane value `x` in a table whose last index is
@@ -418,6 +431,43 @@ mod tests {
             let [got, empty] = unsafe { run(&idx, &table) };
             assert_eq!(got, want);
             assert_eq!(empty, [0.0; LANES]);
+        }
+    }
+
+    /// `gather_pairs` reads the element `gather_index` names with the last index `len − 2`,
+    /// and the one after it, on the portable lanes and on AVX2; a table of one element gives
+    /// zeros.
+    #[test]
+    fn gather_pairs_clamp_into_the_table() {
+        let table: Vec<f32> = (0..9).map(|k| 10.0 + k as f32).collect();
+        let idx = gather_indices();
+        let first: [f32; LANES] = std::array::from_fn(|l| table[gather_index(idx[l], 7)]);
+        let second: [f32; LANES] = std::array::from_fn(|l| table[gather_index(idx[l], 7) + 1]);
+        // Lane 1 (3.0) reads elements 3 and 4; lane 5 (8.0, the last element) the last
+        // pair, 7 and 8.
+        assert_eq!((first[1], second[1]), (13.0, 14.0));
+        assert_eq!((first[5], second[5]), (17.0, 18.0));
+        let p = Portable::load(&idx);
+        let (a, b) = p.gather_pairs(&table);
+        assert_eq!((a.0, b.0), (first, second));
+        let (a, b) = p.gather_pairs(&[1.0]);
+        assert_eq!((a.0, b.0), ([0.0; LANES], [0.0; LANES]));
+        #[cfg(target_arch = "x86_64")]
+        if Level::detect() == Level::Avx2 {
+            /// # Safety
+            /// The CPU must support AVX2 and FMA.
+            #[target_feature(enable = "avx2,fma")]
+            unsafe fn run(idx: &[f32; LANES], table: &[f32]) -> [[f32; LANES]; 4] {
+                use super::avx2::Avx;
+                let a = Avx::load(idx);
+                let (x, y) = a.gather_pairs(table);
+                let (ex, ey) = a.gather_pairs(&[1.0]);
+                [x.to_array(), y.to_array(), ex.to_array(), ey.to_array()]
+            }
+            // SAFETY: AVX2 and FMA were just detected.
+            let [x, y, ex, ey] = unsafe { run(&idx, &table) };
+            assert_eq!((x, y), (first, second));
+            assert_eq!((ex, ey), ([0.0; LANES], [0.0; LANES]));
         }
     }
 

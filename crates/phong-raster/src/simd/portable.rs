@@ -217,4 +217,15 @@ impl Lanes for Portable {
         };
         Portable(self.0.map(|x| table[super::gather_index(x, last)]))
     }
+    #[inline(always)]
+    fn gather_pairs(self, table: &[f32]) -> (Self, Self) {
+        let Some(last) = super::gather_pairs_last(table) else {
+            return (Portable([0.0; LANES]), Portable([0.0; LANES]));
+        };
+        let i = self.0.map(|x| super::gather_index(x, last));
+        (
+            Portable(i.map(|i| table[i])),
+            Portable(i.map(|i| table[i + 1])),
+        )
+    }
 }
