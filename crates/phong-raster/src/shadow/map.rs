@@ -226,7 +226,8 @@ impl Map {
     /// [`Map::visibility`] of sixteen points `p` (normals `n`) at once, read only in the lanes
     /// of `live` (the others hold 1): every lane computed by the scalar lookup's operations in
     /// its order — no fused multiply-add, a true division — so each lane is the bits
-    /// `visibility` gives for it; the four texels of each lane are read by [`Lanes::gather`].
+    /// `visibility` gives for it; each lane's two rows of two texels are read by
+    /// [`Lanes::gather_pairs`] (by [`Lanes::gather`] in a map under two texels a side).
     /// (No closures here: one compiled apart from the caller would lose its CPU features.)
     #[inline(always)]
     pub fn visibility_lanes<V: Lanes>(&self, p: &V3<V>, n: &V3<V>, live: V::Mask) -> V {
@@ -716,30 +717,31 @@ mod tests {
     }
 
     /// Lookups of [`Map::visibility_lanes`] for points whose filters reach every column and
-    /// row of a small map, its first and last included and one past each side: sixteen
-    /// lanes at a time (portable, and AVX2 where the CPU has it) give the scalar
-    /// [`Map::visibility`]'s bits. The map holds random depths, so a filter that read a
+    /// row of a small map, its first and last included and one past each side (and, a lane
+    /// a round, far off the map, infinite or NaN, and a lane not live): sixteen lanes at a
+    /// time (portable, and AVX2 where the CPU has it) give the scalar [`Map::visibility`]'s
+    /// bits (1 in the lane not live). The map holds random depths, so a filter that read a
     /// neighbouring texel instead of its own would change the partly lit results.
     #[test]
     fn lanes_read_the_edge_texels() {
         use crate::simd::portable::Portable;
         use crate::simd::{LaneMask, Lanes, LANES, V3};
 
-        fn lanes<V: Lanes>(map: &Map, p: &[Vec3; LANES]) -> [f32; LANES] {
-            let v3 = |f: &dyn Fn(&Vec3) -> f32| V::from_fn(|l| f(&p[l]));
+        #[inline(always)]
+        fn lanes<V: Lanes>(map: &Map, p: &[Vec3; LANES], live: [bool; LANES]) -> [f32; LANES] {
             let p = V3 {
-                x: v3(&|v| v.x),
-                y: v3(&|v| v.y),
-                z: v3(&|v| v.z),
+                x: V::from_fn(|l| p[l].x),
+                y: V::from_fn(|l| p[l].y),
+                z: V::from_fn(|l| p[l].z),
             };
             let n = V3::splat(Vec3::ZERO);
-            map.visibility_lanes::<V>(&p, &n, V::Mask::from_bools([true; LANES]))
+            map.visibility_lanes::<V>(&p, &n, V::Mask::from_bools(live))
                 .to_array()
         }
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = "avx2,fma")]
-        fn lanes_avx2(map: &Map, p: &[Vec3; LANES]) -> [f32; LANES] {
-            lanes::<crate::simd::avx2::Avx>(map, p)
+        fn lanes_avx2(map: &Map, p: &[Vec3; LANES], live: [bool; LANES]) -> [f32; LANES] {
+            lanes::<crate::simd::avx2::Avx>(map, p, live)
         }
 
         let mut rng = Rng(0x51_7cc1_b727_220a);
@@ -764,23 +766,39 @@ mod tests {
             };
             for round in 0..400 {
                 // Filters from one texel before the first column (row) to the last.
-                let p: [Vec3; LANES] = std::array::from_fn(|l| {
+                let mut p: [Vec3; LANES] = std::array::from_fn(|l| {
                     let x0 = ((round * LANES + l) % (size as usize + 2)) as f32 - 1.0;
                     let y0 = ((round + l * 3) % (size as usize + 2)) as f32 - 1.0;
                     Vec3::new(x0 + 0.5 + unit(), -(y0 + 0.5 + unit()), 2.0 * unit())
                 });
-                let want: [u32; LANES] =
-                    std::array::from_fn(|l| map.visibility(p[l], Vec3::ZERO).to_bits());
+                // One lane a round far off the map, infinite or NaN; one not live.
+                let odd = [1e30, -1e30, f32::INFINITY, f32::NAN];
+                p[round % LANES].x = odd[round % 4];
+                p[(round + 5) % LANES].y = odd[(round + 1) % 4];
+                let mut live = [true; LANES];
+                live[(round + 9) % LANES] = false;
+                let want: [u32; LANES] = std::array::from_fn(|l| {
+                    if live[l] {
+                        map.visibility(p[l], Vec3::ZERO).to_bits()
+                    } else {
+                        1f32.to_bits()
+                    }
+                });
                 partial += want
                     .iter()
                     .filter(|&&v| v != 0f32.to_bits() && v != 1f32.to_bits())
                     .count();
                 let bits = |a: [f32; LANES]| a.map(f32::to_bits);
-                assert_eq!(bits(lanes::<Portable>(&map, &p)), want, "portable: {p:?}");
+                assert_eq!(
+                    bits(lanes::<Portable>(&map, &p, live)),
+                    want,
+                    "portable: {p:?}"
+                );
                 #[cfg(target_arch = "x86_64")]
                 if avx2 {
                     // SAFETY: AVX2 and FMA were detected.
-                    assert_eq!(bits(unsafe { lanes_avx2(&map, &p) }), want, "AVX2: {p:?}");
+                    let got = unsafe { lanes_avx2(&map, &p, live) };
+                    assert_eq!(bits(got), want, "AVX2: {p:?}");
                 }
             }
         }

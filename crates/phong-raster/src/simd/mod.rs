@@ -139,13 +139,15 @@ pub trait Lanes:
     /// `table[i]` in each lane, `i` the lane truncated to an integer and clamped into the
     /// table ([`gather_index`]): a lane that is negative, NaN or at least 2³¹ reads element 0,
     /// one at or past the end the last element. An empty table gives zeros.
-    /// (The texel reads of the shadow-map lookups. On AVX2 the indices are converted and
+    /// (The texel reads of the shadow-map lookups in maps under two texels a side; larger
+    /// maps read pairs, [`Lanes::gather_pairs`]. On AVX2 the indices are converted and
     /// clamped in lanes, then read by scalar loads: a lane-by-lane checked `usize` index cost
     /// more than the reads, and Zen 1's `vgatherdps` more than eight loads.)
     fn gather(self, table: &[f32]) -> Self;
     /// `(table[i], table[i + 1])` in each lane: two neighbouring elements, `i` the lane
     /// truncated and clamped as [`Lanes::gather`] does, into `0..=len − 2` ([`gather_index`]
-    /// with that last index). A table of fewer than two elements gives zeros. (The shadow
+    /// with that last index, capped as `gather`'s is so that it fits `i32`). A table of fewer
+    /// than two elements gives zeros. (The shadow
     /// maps' filter reads a texel and its right neighbour: one 8-byte load a lane.)
     fn gather_pairs(self, table: &[f32]) -> (Self, Self);
 }
@@ -450,24 +452,33 @@ mod tests {
         let p = Portable::load(&idx);
         let (a, b) = p.gather_pairs(&table);
         assert_eq!((a.0, b.0), (first, second));
-        let (a, b) = p.gather_pairs(&[1.0]);
-        assert_eq!((a.0, b.0), ([0.0; LANES], [0.0; LANES]));
+        for short in [&[][..], &[1.0]] {
+            let (a, b) = p.gather_pairs(short);
+            assert_eq!((a.0, b.0), ([0.0; LANES], [0.0; LANES]));
+        }
+        // Two elements: every lane reads the one pair.
+        let (a, b) = p.gather_pairs(&[4.0, 5.0]);
+        assert_eq!((a.0, b.0), ([4.0; LANES], [5.0; LANES]));
         #[cfg(target_arch = "x86_64")]
         if Level::detect() == Level::Avx2 {
             /// # Safety
             /// The CPU must support AVX2 and FMA.
             #[target_feature(enable = "avx2,fma")]
-            unsafe fn run(idx: &[f32; LANES], table: &[f32]) -> [[f32; LANES]; 4] {
+            unsafe fn run(idx: &[f32; LANES], table: &[f32]) -> [[f32; LANES]; 2] {
                 use super::avx2::Avx;
-                let a = Avx::load(idx);
-                let (x, y) = a.gather_pairs(table);
-                let (ex, ey) = a.gather_pairs(&[1.0]);
-                [x.to_array(), y.to_array(), ex.to_array(), ey.to_array()]
+                let (x, y) = Avx::load(idx).gather_pairs(table);
+                [x.to_array(), y.to_array()]
             }
-            // SAFETY: AVX2 and FMA were just detected.
-            let [x, y, ex, ey] = unsafe { run(&idx, &table) };
+            // SAFETY (each call): AVX2 and FMA were just detected.
+            let [x, y] = unsafe { run(&idx, &table) };
             assert_eq!((x, y), (first, second));
-            assert_eq!((ex, ey), ([0.0; LANES], [0.0; LANES]));
+            for short in [&[][..], &[1.0]] {
+                assert_eq!(unsafe { run(&idx, short) }, [[0.0; LANES]; 2]);
+            }
+            assert_eq!(
+                unsafe { run(&idx, &[4.0, 5.0]) },
+                [[4.0; LANES], [5.0; LANES]]
+            );
         }
     }
 
