@@ -205,7 +205,10 @@ impl Map {
         }
         let (x0, y0) = (x.floor(), y.floor());
         let (fx, fy) = (x - x0, y - y0);
+        // Saturating: a point far off the map (x = 10³⁰) gives `i64::MAX`, whose neighbour
+        // must stay off the map rather than overflow.
         let (x0, y0) = (x0 as i64, y0 as i64);
+        let (x1, y1) = (x0.saturating_add(1), y0.saturating_add(1));
         let n = self.size as i64;
         let lit = |i: i64, j: i64| -> f32 {
             if i < 0 || j < 0 || i >= n || j >= n {
@@ -218,8 +221,8 @@ impl Map {
                 0.0
             }
         };
-        let top = lit(x0, y0) * (1.0 - fx) + lit(x0 + 1, y0) * fx;
-        let bottom = lit(x0, y0 + 1) * (1.0 - fx) + lit(x0 + 1, y0 + 1) * fx;
+        let top = lit(x0, y0) * (1.0 - fx) + lit(x1, y0) * fx;
+        let bottom = lit(x0, y1) * (1.0 - fx) + lit(x1, y1) * fx;
         top * (1.0 - fy) + bottom * fy
     }
 
