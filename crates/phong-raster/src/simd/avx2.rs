@@ -368,7 +368,8 @@ impl Lanes for Avx {
         unsafe {
             let (zero, top) = (_mm256_setzero_si256(), _mm256_set1_epi32(last as i32));
             // Eight scalar loads, not `vgatherdps`: Zen 1 runs a gather as dozens of
-            // micro-ops (a shadowed spheres_k8 frame 10 % slower with it).
+            // micro-ops (a shadowed spheres_k8 shading pass took 14 % more perf samples with
+            // it, against the unchanged camera `draw8`).
             let t = table.as_ptr();
             Avx(
                 read8(t, clamp_index(self.0, zero, top)),

@@ -147,8 +147,8 @@ pub trait Lanes:
     /// `(table[i], table[i + 1])` in each lane: two neighbouring elements, `i` the lane
     /// truncated and clamped as [`Lanes::gather`] does, into `0..=len − 2` ([`gather_index`]
     /// with that last index, capped as `gather`'s is so that it fits `i32`). A table of fewer
-    /// than two elements gives zeros. (The shadow
-    /// maps' filter reads a texel and its right neighbour: one 8-byte load a lane.)
+    /// than two elements gives zeros. (The shadow maps' filter reads a texel and its right
+    /// neighbour: one 8-byte load a lane.)
     fn gather_pairs(self, table: &[f32]) -> (Self, Self);
 }
 
@@ -437,8 +437,8 @@ mod tests {
     }
 
     /// `gather_pairs` reads the element `gather_index` names with the last index `len − 2`,
-    /// and the one after it, on the portable lanes and on AVX2; a table of one element gives
-    /// zeros.
+    /// and the one after it, on the portable lanes and on AVX2; a table of two elements gives
+    /// its one pair in every lane, and tables of none or one give zeros.
     #[test]
     fn gather_pairs_clamp_into_the_table() {
         let table: Vec<f32> = (0..9).map(|k| 10.0 + k as f32).collect();
