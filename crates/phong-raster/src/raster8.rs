@@ -24,6 +24,8 @@ const _: () = assert!(SUBPIXEL_BITS == 8);
 
 /// The most samples a box drawn in lanes holds.
 const STEPS: usize = SMALL_BOX as usize;
+// A lane's covered steps are 16 bits of a mask (the final loop of [`draw8`]).
+const _: () = assert!(STEPS <= 16);
 
 /// Eight lanes to an array.
 ///
@@ -206,6 +208,36 @@ pub(crate) fn draw8<const IDS: bool>(
         idx = _mm256_add_epi32(idx, pick(wraps, idx_wrap, s(1)));
     }
     let inside_bits = unsafe { lanes_i32(inside_bits) };
+    if scalar_bits == 0 {
+        // Every triangle drawn is drawn in lanes: the covered samples of four lanes at a time
+        // as one mask, lane-major (the triangles' order), so a batch's loop ends twice instead
+        // of once a lane (each end a mispredicted branch where boxes cover 0–4 samples).
+        for half in 0..2 {
+            let mut m = 0u64;
+            for q in 0..4 {
+                let lane = half * 4 + q;
+                let bits = if in_lanes_bits >> lane & 1 != 0 {
+                    inside_bits[lane] as u32 as u64 & 0xffff
+                } else {
+                    0
+                };
+                m |= bits << (16 * q);
+            }
+            while m != 0 {
+                let p = m.trailing_zeros() as usize;
+                m &= m - 1;
+                let (lane, step) = (half * 4 + p / 16, p % 16);
+                write_sample::<IDS>(
+                    t,
+                    at[step][lane] as usize,
+                    key[step][lane],
+                    ids[lane],
+                    [u[step][lane], v[step][lane]],
+                );
+            }
+        }
+        return in_lanes_bits.count_ones();
+    }
     for (lane, &id) in ids.iter().enumerate().take(n) {
         let bit = 1u32 << lane;
         if in_lanes_bits & bit != 0 {
@@ -214,30 +246,36 @@ pub(crate) fn draw8<const IDS: bool>(
                 let step = m.trailing_zeros() as usize;
                 m &= m - 1;
                 let i = at[step][lane] as usize;
-                let k = key[step][lane];
-                // The depth test as selects, not a branch (its outcome is a coin toss where
-                // a hilly mesh overlaps itself). (A NaN key fails it, as it must.)
-                let pass = k > t.depth[i];
-                if !IDS {
-                    if pass {
-                        t.depth[i] = k;
-                    }
-                    continue;
-                }
-                let keep = (pass as u32).wrapping_sub(1);
-                let (d, old_id, b) = (t.depth[i], t.ids[i], t.bary[i]);
-                let pick = |new: f32, old: f32| {
-                    f32::from_bits((new.to_bits() & !keep) | (old.to_bits() & keep))
-                };
-                t.depth[i] = pick(k, d);
-                t.ids[i] = (id & !keep) | (old_id & keep);
-                t.bary[i] = [pick(u[step][lane], b[0]), pick(v[step][lane], b[1])];
+                write_sample::<IDS>(t, i, key[step][lane], id, [u[step][lane], v[step][lane]]);
             }
         } else if scalar_bits & bit != 0 {
             draw_scalar::<IDS>(tris, ids, bit, vertices, t);
         }
     }
     in_lanes_bits.count_ones()
+}
+
+/// The depth test and writes of one covered sample `i` of a triangle drawn in lanes: its key
+/// `k`, and with `IDS` its id and weights.
+#[inline(always)]
+fn write_sample<const IDS: bool>(t: &mut TileTarget, i: usize, k: f32, id: u32, w: [f32; 2]) {
+    // The depth test as selects (its outcome is a coin toss where a hilly mesh overlaps
+    // itself). LLVM makes a branch of it all the same; `select_unpredictable` (two `cmov`s)
+    // measured no faster on the dense mesh. (A NaN key fails it, as it must.)
+    let pass = k > t.depth[i];
+    if !IDS {
+        if pass {
+            t.depth[i] = k;
+        }
+        return;
+    }
+    let keep = (pass as u32).wrapping_sub(1);
+    let (d, old_id, b) = (t.depth[i], t.ids[i], t.bary[i]);
+    let pick =
+        |new: f32, old: f32| f32::from_bits((new.to_bits() & !keep) | (old.to_bits() & keep));
+    t.depth[i] = pick(k, d);
+    t.ids[i] = (id & !keep) | (old_id & keep);
+    t.bary[i] = [pick(w[0], b[0]), pick(w[1], b[1])];
 }
 
 /// Draws the triangles of `tris` whose bits `lanes` has the scalar way, in order.
@@ -297,7 +335,8 @@ mod tests {
     /// the half-sample lattice (edges through sample centres, the fill rule's cases), some
     /// degenerate, some larger or long and thin (the scalar path's), both orientations, keys
     /// that make them overlap — drawn eight at a time give the very buffers that drawing them
-    /// one by one gives (depth keys and weights compared as bits; NaN weights included).
+    /// one by one gives (depth keys and weights compared as bits; NaN weights included), in
+    /// batches drawn wholly in lanes and in batches that mix in larger triangles.
     #[test]
     fn draws_what_the_scalar_path_draws() {
         if !std::arch::is_x86_feature_detected!("avx2") {
@@ -319,7 +358,11 @@ mod tests {
                 // A centre near the tile (some outside it), and corners around it.
                 let cx = rng.range(60 * 256, 132 * 256);
                 let cy = rng.range(124 * 256, 188 * 256);
+                // Every fourth round only small ones, so that whole batches are drawn in lanes
+                // (the final loop's one-mask path; the other rounds' batches mostly mix in a
+                // larger triangle, the per-lane path).
                 let spread = match rng.next() % 8 {
+                    _ if round % 4 == 3 => 3 * 128,
                     0 => 40 * 256,
                     1 => 8 * 256,
                     2 | 3 => 3 * 256,
