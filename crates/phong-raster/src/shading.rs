@@ -130,14 +130,12 @@ fn shade_tile_lanes<V: Lanes>(
                 bary: &vis.bary[base..base + n],
             };
             i += LANES;
-            // The common case (sixteen lit samples of one material) skips `surfaces8`'s
-            // bookkeeping; the lighting has one call site (inlined once, closures and all).
+            // The common case (sixteen lit samples of one or two materials) skips
+            // `surfaces8`'s bookkeeping; the lighting has one call site (inlined once, closures
+            // and all).
             let (geom, mat, material, partial) =
                 match smooth_triangles8::<V>(ctx.data, ctx.view, &hits, sx, sy) {
-                    Some((geom, m)) => {
-                        let mat = Mat8::splat(&ctx.data.shading_materials[m as usize]);
-                        (geom, mat, Some(m), None)
-                    }
+                    Some((geom, mat, material)) => (geom, mat, material, None),
                     None => {
                         let slow = surfaces8::<V>(
                             ctx.data,

@@ -1,5 +1,5 @@
-//! The shading pass's fast path for groups of eight smooth triangles of one material
-//! (`surface8::smooth_triangles8`) gives bit for bit the geometry and material that the general
+//! The shading pass's fast path for groups of sixteen smooth triangles of one or two materials
+//! (`surface8::smooth_triangles8`) gives bit for bit the geometry and materials that the general
 //! `surfaces8` gives the same group, and declines every group it does not cover.
 
 mod common;
@@ -9,7 +9,7 @@ use phong_model::{Scene, Vec3};
 use phong_raster::aa::SampleGrid;
 use phong_raster::raster::NO_BARY;
 use phong_raster::scene_data::{Primitive, SceneData, NO_PRIMITIVE};
-use phong_raster::shade8::Geom8;
+use phong_raster::shade8::{Geom8, Mat8};
 use phong_raster::simd::portable::Portable;
 use phong_raster::simd::{LaneMask, Lanes, LANES};
 use phong_raster::surface8::{smooth_triangles8, surfaces8, Hits};
@@ -28,11 +28,26 @@ fn bits(g: &Geom8<Portable>) -> Vec<u32> {
     out
 }
 
-/// The common scene plus a second smooth mesh sphere of another material, one-sided.
+/// The bits of every lane of the materials.
+fn mat_bits(m: &Mat8<Portable>) -> Vec<u32> {
+    let mut out = Vec::new();
+    for v in [m.ka, m.kd, m.ks, m.ke] {
+        for c in [v.x, v.y, v.z] {
+            out.extend(c.to_array().iter().map(|f| f.to_bits()));
+        }
+    }
+    out.extend(m.alpha.to_array().iter().map(|f| f.to_bits()));
+    out
+}
+
+/// The common scene plus two smooth mesh spheres of other materials, one of them one-sided:
+/// triangles of three materials.
 fn scene() -> Scene {
     let mut s = common::spheres_scene(64, 48);
     let mut m = common::uv_sphere(Vec3::new(1.5, 0.5, -1.0), 0.5, 12, 6, 1);
     m.two_sided = false;
+    s.objects.push(phong_model::Object::Mesh(Arc::new(m)));
+    let m = common::uv_sphere(Vec3::new(-1.5, 0.5, -1.0), 0.4, 10, 5, 2);
     s.objects.push(phong_model::Object::Mesh(Arc::new(m)));
     s
 }
@@ -55,10 +70,10 @@ fn fast_path_matches_the_general_path() {
         by_material[m].push(t);
     }
     let groups: Vec<&Vec<u32>> = by_material.iter().filter(|g| !g.is_empty()).collect();
-    assert!(groups.len() >= 2, "the scene has meshes of two materials");
+    assert_eq!(groups.len(), 3, "the scene has meshes of three materials");
     let sphere_id = data.id_of(Primitive::Sphere(0));
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-    let (mut taken, mut declined) = (0, 0);
+    let (mut taken, mut taken_two, mut declined) = (0, 0, 0);
     for case in 0..4000 {
         let own = groups[case % groups.len()];
         let mut ids = [0u32; LANES];
@@ -85,9 +100,17 @@ fn fast_path_matches_the_general_path() {
             2 => bary[lane] = NO_BARY,
             _ => {}
         }
+        // Some groups hold a second material in another lane (taken), a few a third
+        // (declined).
         let other = groups[(case + 1) % groups.len()];
         if case % 7 == 0 {
-            ids[lane] = data.id_of(Primitive::Triangle(other[0]));
+            ids[(lane + 5) % LANES] = data.id_of(Primitive::Triangle(other[0]));
+        }
+        let third = case % 13 == 0;
+        if third {
+            ids[(lane + 9) % LANES] = data.id_of(Primitive::Triangle(other[0]));
+            let last = groups[(case + 2) % groups.len()];
+            ids[(lane + 10) % LANES] = data.id_of(Primitive::Triangle(last[0]));
         }
         let n = if case % 11 == 0 { 5 } else { LANES };
         let hits = Hits {
@@ -98,26 +121,29 @@ fn fast_path_matches_the_general_path() {
         let (i0, j) = (8 * (case as u32 % 7), case as u32 % 48);
         let fast = smooth_triangles8::<Portable>(&data, &view, &hits, i0, j);
         let general = surfaces8::<Portable>(&data, &view, &[], &hits, i0, j, Vec3::ZERO);
-        let breaks = breaker <= 2 || case % 7 == 0 || n < LANES;
+        let breaks = breaker <= 2 || third || n < LANES;
         match fast {
-            Some((geom, m)) => {
+            Some((geom, mat, m)) => {
                 assert!(
                     !breaks,
                     "case {case}: the fast path took a group it must decline"
                 );
                 assert!(general.lit.iter().all(|&b| b), "case {case}");
-                assert_eq!(general.material, Some(m), "case {case}");
+                assert_eq!(general.material, m, "case {case}");
+                assert_eq!(m.is_none(), case % 7 == 0, "case {case}");
                 assert_eq!(bits(&geom), bits(&general.geom), "case {case}");
+                assert_eq!(mat_bits(&mat), mat_bits(&general.mat), "case {case}");
                 taken += 1;
+                taken_two += m.is_none() as u32;
             }
             None => {
-                assert!(breaks, "case {case}: a group of one material declined");
+                assert!(breaks, "case {case}: a group it covers declined");
                 declined += 1;
             }
         }
     }
     assert!(
-        taken > 1500 && declined > 1000,
-        "{taken} taken, {declined} declined"
+        taken > 1500 && taken_two > 200 && declined > 1000,
+        "{taken} taken ({taken_two} of two materials), {declined} declined"
     );
 }

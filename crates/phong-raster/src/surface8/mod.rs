@@ -10,9 +10,10 @@
 //! Snapping the vertices to 1/256 sample moves a triangle's point by far less than a pixel's
 //! footprint, so the two back ends still agree to rounding away from silhouettes.
 //!
-//! The common case — sixteen samples of smooth, untextured triangles of one material — stays on
-//! the fast path; texture lookups, Gouraud colours, clipped pieces (no weights: the ray is
-//! intersected, per lane) and degenerate normals are finished per lane.
+//! The common case — sixteen samples of smooth, untextured triangles of one material, or of two
+//! where a silhouette crosses the group — stays on the fast path; texture lookups, Gouraud
+//! colours, clipped pieces (no weights: the ray is intersected, per lane) and degenerate normals
+//! are finished per lane.
 
 mod finish;
 mod gather;
@@ -84,8 +85,9 @@ fn primary_dirs<V: Lanes>(view: &View, i0: u32, j: u32) -> V3<V> {
 }
 
 /// The common case of [`surfaces8`], without its bookkeeping: sixteen samples that all show
-/// smooth (Phong-mode), untextured triangles of one material, with usable normals. Gives their
-/// geometry and the material — the same values `surfaces8` computes for them, by the same
+/// smooth (Phong-mode), untextured triangles of one material or of two (a silhouette between
+/// two meshes), with usable normals. Gives their geometry, their materials and the material
+/// when it is one for all — the same values `surfaces8` computes for them, by the same
 /// operations — or `None` for any other group (which `surfaces8` then handles).
 #[inline(always)]
 pub fn smooth_triangles8<V: Lanes>(
@@ -94,7 +96,7 @@ pub fn smooth_triangles8<V: Lanes>(
     hits: &Hits,
     i0: u32,
     j: u32,
-) -> Option<(Geom8<V>, u32)> {
+) -> Option<(Geom8<V>, Mat8<V>, Option<u32>)> {
     let ids: &[u32; LANES] = hits.ids.try_into().ok()?;
     let keys: &[f32; LANES] = hits.keys.try_into().ok()?;
     let bary: &[[f32; 2]; LANES] = hits.bary.try_into().ok()?;
@@ -108,11 +110,35 @@ pub fn smooth_triangles8<V: Lanes>(
     // The records as lanes: the vertex normals' nine coordinates and the info word.
     let [ax, ay, az, bx, by, bz, cx, cy, cz, info] =
         V::transpose10(&std::array::from_fn(|l| recs8[l].words()));
-    let m0 = recs8[0].info & INFO_MATERIAL_MASK;
-    // Phong mode (0), untextured, material m0; the two-sided bit may differ.
-    if (!info.bits_eq(!INFO_TWO_SIDED, m0)).any() {
+    // Phong mode (0) and untextured; the two-sided bit and the material may differ.
+    if (!info.bits_eq(!(INFO_TWO_SIDED | INFO_MATERIAL_MASK), 0)).any() {
         return None;
     }
+    let materials = &data.shading_materials;
+    let m0 = recs8[0].info & INFO_MATERIAL_MASK;
+    let first = info.bits_eq(INFO_MATERIAL_MASK, m0);
+    let (mat, material) = if (!first).any() {
+        // Two materials: `surfaces8`'s per-lane materials, as a select between two splats.
+        let other = first.to_bools().iter().position(|&b| !b)?;
+        let m1 = recs8[other].info & INFO_MATERIAL_MASK;
+        if (!(first | info.bits_eq(INFO_MATERIAL_MASK, m1))).any() {
+            return None;
+        }
+        let (a, b) = (
+            Mat8::<V>::splat(&materials[m0 as usize]),
+            Mat8::<V>::splat(&materials[m1 as usize]),
+        );
+        let mat = Mat8 {
+            ka: V3::select(first, a.ka, b.ka),
+            kd: V3::select(first, a.kd, b.kd),
+            ks: V3::select(first, a.ks, b.ks),
+            ke: V3::select(first, a.ke, b.ke),
+            alpha: V::select(first, a.alpha, b.alpha),
+        };
+        (mat, None)
+    } else {
+        (Mat8::splat(&materials[m0 as usize]), Some(m0))
+    };
     let two_sided = !info.bits_eq(INFO_TWO_SIDED, 0);
     let r = &view.rays;
     let d = primary_dirs::<V>(view, i0, j);
@@ -150,7 +176,7 @@ pub fn smooth_triangles8<V: Lanes>(
         v: d.neg(),
         two_sided,
     };
-    Some((geom, m0))
+    Some((geom, mat, material))
 }
 
 /// A triangle hit from what the visibility pass left: `[u, v, w, t]`, the perspective-correct
