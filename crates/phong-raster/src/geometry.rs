@@ -55,6 +55,28 @@ pub struct Geometry {
 impl Geometry {
     /// Transforms and bins every triangle of `data` for `view` over `tiles`.
     pub fn run(&mut self, data: &SceneData, view: &View, planes: &ClipPlanes, tiles: &TileGrid) {
+        self.run_with(
+            data,
+            view,
+            planes,
+            tiles,
+            Level::detect() == Level::Avx2,
+            true,
+        );
+    }
+
+    /// [`Self::run`], binning eight triangles at a time where `avx2` (which the CPU must then
+    /// have) and the tiles are powers of two, else one by one; `one_tile` allows the eight's
+    /// shortcut where they all lie in one tile (the tests compare with it off).
+    fn run_with(
+        &mut self,
+        data: &SceneData,
+        view: &View,
+        planes: &ClipPlanes,
+        tiles: &TileGrid,
+        avx2: bool,
+        one_tile: bool,
+    ) {
         self.transform(data, view, planes);
         let eye = view.rays.eye;
         self.cull_component.clear();
@@ -72,11 +94,10 @@ impl Geometry {
             tiles,
             vertices: &self.vertices,
             cull_component: &self.cull_component,
+            one_tile,
         };
         // Eight triangles at a time where the CPU has AVX2 and the tiles are powers of two.
-        let simd = (Level::detect() == Level::Avx2)
-            .then(|| tiles.shifts())
-            .flatten();
+        let simd = avx2.then(|| tiles.shifts()).flatten();
         self.chunks
             .par_iter_mut()
             .enumerate()
@@ -179,6 +200,9 @@ struct Binner<'a> {
     tiles: &'a TileGrid,
     vertices: &'a [ScreenVertex],
     cull_component: &'a [bool],
+    /// Whether [`Self::push8`] may append eight triangles of one tile at once.
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+    one_tile: bool,
 }
 
 impl Binner<'_> {
@@ -242,6 +266,16 @@ impl Binner<'_> {
         }
         let (outside, front) = (b.outside as u32, b.front as u32);
         let keep = b.covers as u32 & !outside & !(cull & !front);
+        if self.one_tile && outside == 0 && keep != 0 && keep & !(b.alone as u32) == 0 {
+            // Every kept triangle lies in one tile (most of a dense mesh's groups of eight):
+            // their entries go to its bin at once, packed by a table, without a branch a
+            // triangle.
+            let k0 = keep.trailing_zeros() as usize;
+            let tile = b.ty0[k0] as usize * self.tiles.tiles_x as usize + b.tx0[k0] as usize;
+            let packed = PACKED[keep as usize].map(|k| first + k as u32);
+            append8(&mut chunk.bins[tile], packed, keep.count_ones() as usize);
+            return;
+        }
         let mut todo = keep | outside;
         while todo != 0 {
             let k = todo.trailing_zeros() as usize;
@@ -271,6 +305,25 @@ impl Binner<'_> {
     }
 }
 
+/// For each mask of eight lanes, its set lanes in order, then zeros.
+#[cfg(target_arch = "x86_64")]
+static PACKED: [[u8; 8]; 256] = {
+    let mut t = [[0u8; 8]; 256];
+    let mut m = 0;
+    while m < 256 {
+        let (mut k, mut n) = (0, 0);
+        while k < 8 {
+            if m >> k & 1 != 0 {
+                t[m][n] = k as u8;
+                n += 1;
+            }
+            k += 1;
+        }
+        m += 1;
+    }
+    t
+};
+
 /// Entries for one tile's bin, not yet appended.
 #[cfg(target_arch = "x86_64")]
 struct Run {
@@ -287,19 +340,26 @@ impl Run {
         if self.len == 0 {
             return;
         }
-        let bin = &mut bins[self.tile];
-        bin.reserve(8);
-        let len = bin.len();
-        // SAFETY: eight more entries' room was reserved; all eight are written, and the length
-        // grows only by the `self.len ≤ 8` that are the run's.
-        unsafe {
-            bin.as_mut_ptr()
-                .add(len)
-                .cast::<[u32; 8]>()
-                .write_unaligned(self.entries);
-            bin.set_len(len + self.len);
-        }
+        append8(&mut bins[self.tile], self.entries, self.len);
         self.len = 0;
+    }
+}
+
+/// Appends the first `n ≤ 8` of `entries` to `bin` with one 32-byte store.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn append8(bin: &mut Vec<u32>, entries: [u32; 8], n: usize) {
+    debug_assert!(n <= 8);
+    bin.reserve(8);
+    let len = bin.len();
+    // SAFETY: eight more entries' room was reserved; all eight are written, and the length
+    // grows only by the `n ≤ 8` that are meant.
+    unsafe {
+        bin.as_mut_ptr()
+            .add(len)
+            .cast::<[u32; 8]>()
+            .write_unaligned(entries);
+        bin.set_len(len + n.min(8));
     }
 }
 
@@ -333,5 +393,117 @@ fn push_tiles(tiles: &TileGrid, [tx0, tx1, ty0, ty1]: [u32; 4], entry: u32, bins
         for tx in tx0..=tx1 {
             bins[row + tx as usize].push(entry);
         }
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+    use crate::aa::SampleGrid;
+    use glam::Vec3;
+    use phong_model::{Camera, Material, Mesh, Object, Scene};
+    use std::sync::Arc;
+
+    /// A fine hilly grid (a triangle a sample or two across, as on the bench's dense mesh), and
+    /// large triangles through the near plane, which are clipped.
+    fn hills() -> Scene {
+        let mut s = Scene {
+            camera: Camera {
+                eye: Vec3::new(0.0, 1.5, 4.0),
+                target: Vec3::new(0.0, 0.0, -2.0),
+                up: Vec3::Y,
+                fov: 60f32.to_radians(),
+            },
+            ..Scene::default()
+        };
+        (s.settings.width, s.settings.height) = (640, 360);
+        s.materials.push(Material::default());
+        let n = 300;
+        let mut m = Mesh {
+            name: "hills".into(),
+            ..Mesh::default()
+        };
+        for j in 0..=n {
+            for i in 0..=n {
+                let (x, z) = (
+                    i as f32 / n as f32 * 12.0 - 6.0,
+                    j as f32 / n as f32 * 12.0 - 8.0,
+                );
+                m.positions
+                    .push(Vec3::new(x, 0.3 * (1.3 * x).sin() * (0.9 * z).cos(), z));
+            }
+        }
+        let row = n + 1;
+        for j in 0..n {
+            for i in 0..n {
+                let a = j * row + i;
+                m.triangles.push([a, a + row, a + 1]);
+                m.triangles.push([a + 1, a + row, a + row + 1]);
+            }
+        }
+        m.triangle_materials = vec![0; m.triangles.len()];
+        s.objects.push(Object::Mesh(Arc::new(m)));
+        // And large triangles through the near plane, a little below the hills.
+        let mut ground = Mesh {
+            name: "ground".into(),
+            positions: vec![
+                Vec3::new(-60.0, -0.5, -60.0),
+                Vec3::new(60.0, -0.5, -60.0),
+                Vec3::new(0.0, -0.5, 60.0),
+                Vec3::new(-3.0, 3.0, 3.9),
+                Vec3::new(3.0, 3.0, 4.1),
+            ],
+            triangles: vec![[0, 2, 1], [3, 4, 1], [3, 0, 4]],
+            ..Mesh::default()
+        };
+        ground.triangle_materials = vec![0; ground.triangles.len()];
+        s.objects.push(Object::Mesh(Arc::new(ground)));
+        s
+    }
+
+    /// Binning eight triangles at a time with the shortcut for eight in one tile fills every
+    /// tile's bin with the entries, in the order, and the clipped pieces that it gives without
+    /// the shortcut; and without it, every entry is one that binning one by one makes (it
+    /// drops more: triangles proven to cover no sample).
+    #[test]
+    fn simd_binning_matches_one_by_one() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let scene = Arc::new(hills());
+        let data = SceneData::new(scene.clone()).unwrap();
+        let grid = SampleGrid::new(1);
+        let view = View::new(&scene, grid, data.bounds);
+        let tiles = TileGrid::new(view.grid_w, view.grid_h, grid);
+        let planes = ClipPlanes::new(view.znear, view.grid_w, view.grid_h);
+        let run = |avx2, one_tile| {
+            let mut g = Geometry::default();
+            g.run_with(&data, &view, &planes, &tiles, avx2, one_tile);
+            g
+        };
+        let (fast, lanes, scalar) = (run(true, true), run(true, false), run(false, false));
+        assert_eq!(fast.chunks.len(), lanes.chunks.len());
+        let (mut entries, mut clipped) = (0, 0);
+        for (c, ((a, b), s)) in fast
+            .chunks
+            .iter()
+            .zip(&lanes.chunks)
+            .zip(&scalar.chunks)
+            .enumerate()
+        {
+            assert_eq!(a.bins, b.bins, "chunk {c}");
+            assert_eq!(a.clipped, b.clipped, "chunk {c}");
+            entries += a.bins.iter().map(Vec::len).sum::<usize>();
+            clipped += a.clipped.len();
+            for (t, (lanes_bin, scalar_bin)) in b.bins.iter().zip(&s.bins).enumerate() {
+                let mut rest = scalar_bin.iter();
+                for e in lanes_bin.iter().filter(|&&e| e & CLIPPED == 0) {
+                    assert!(rest.any(|x| x == e), "chunk {c}, tile {t}: entry {e}");
+                }
+            }
+        }
+        // Enough of both kinds that the comparison means something.
+        assert!(entries > 50_000, "{entries} entries");
+        assert!(clipped >= 3, "{clipped} clipped pieces");
     }
 }

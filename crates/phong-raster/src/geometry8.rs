@@ -9,7 +9,8 @@
 //!   their boxes touch — the integers of [`crate::raster::footprint`] and
 //!   [`TileGrid::tile_x`](crate::tiles::TileGrid::tile_x), in `i32` and `i64` lanes — and,
 //!   beyond the scalar test, which small ones certainly cover no sample ([`misses_samples`];
-//!   `tests` draws each of those to check it).
+//!   `tests` draws each of those to check it), and which lie wholly in the tile of the first
+//!   that covers one (the binner then appends them at once).
 //!
 //! A dense mesh transforms half a million vertices and bins a million triangles a frame, most
 //! of them a sample or two across: the scalar versions were most of the geometry stage.
@@ -151,6 +152,9 @@ pub(crate) struct Bins8 {
     pub ty0: [i32; 8],
     /// Last tile row.
     pub ty1: [i32; 8],
+    /// The triangles whose box lies in one tile, the one of the first triangle that covers a
+    /// sample and has no vertex outside (none when there is no such triangle).
+    pub alone: u8,
 }
 
 /// The x, y, depth-key and outcode lanes of corner `j` of the eight triangles: each vertex is
@@ -436,14 +440,33 @@ pub(crate) fn bins8(
     let tile = |v, s: u32| _mm256_srlv_epi32(v, _mm256_set1_epi32(s as i32));
     // SAFETY: AVX2 is available here.
     let store = |v| unsafe { lanes_i32(v) };
+    let (tx0, tx1) = (tile(i0, shift_w), tile(i1, shift_w));
+    let (ty0, ty1) = (tile(j0, shift_h), tile(j1, shift_h));
+    let covers = !(flat | empty | misses);
+    let live = covers & !(outside as u8);
+    let alone = if live == 0 {
+        0
+    } else {
+        let k0 = _mm256_set1_epi32(live.trailing_zeros() as i32);
+        let (x, y) = (
+            _mm256_permutevar8x32_epi32(tx0, k0),
+            _mm256_permutevar8x32_epi32(ty0, k0),
+        );
+        let eq = |a, b| _mm256_cmpeq_epi32(a, b);
+        bits(_mm256_and_si256(
+            _mm256_and_si256(eq(tx0, x), eq(tx1, x)),
+            _mm256_and_si256(eq(ty0, y), eq(ty1, y)),
+        ))
+    };
     Bins8 {
         outside: outside as u8,
-        covers: !(flat | empty | misses),
+        covers,
         front,
-        tx0: store(tile(i0, shift_w)),
-        tx1: store(tile(i1, shift_w)),
-        ty0: store(tile(j0, shift_h)),
-        ty1: store(tile(j1, shift_h)),
+        tx0: store(tx0),
+        tx1: store(tx1),
+        ty0: store(ty0),
+        ty1: store(ty1),
+        alone,
     }
 }
 
@@ -621,6 +644,16 @@ mod tests {
                 extent(|v| v.x) < 1 << 14 && extent(|v| v.y) < 1 << 14
             };
             small_batches += tris.iter().all(small) as u32;
+            // `alone`: the live triangles whose box is the one tile of the first live one's.
+            let live = got.covers & !got.outside;
+            if live != 0 {
+                let k0 = live.trailing_zeros() as usize;
+                for k in (0..8).filter(|&k| live >> k & 1 != 0) {
+                    let one = got.tx0[k] == got.tx1[k] && got.ty0[k] == got.ty1[k];
+                    let same = (got.tx0[k], got.ty0[k]) == (got.tx0[k0], got.ty0[k0]);
+                    assert_eq!(got.alone >> k & 1 == 1, one && same, "alone, lane {k}");
+                }
+            }
             for (k, t) in tris.iter().enumerate() {
                 let v = t.map(|i| vertices[i as usize]);
                 let out = v.iter().any(|v| v.outside != 0);
