@@ -418,30 +418,9 @@ mod tests {
         };
         (s.settings.width, s.settings.height) = (640, 360);
         s.materials.push(Material::default());
-        let n = 300;
-        let mut m = Mesh {
-            name: "hills".into(),
-            ..Mesh::default()
-        };
-        for j in 0..=n {
-            for i in 0..=n {
-                let (x, z) = (
-                    i as f32 / n as f32 * 12.0 - 6.0,
-                    j as f32 / n as f32 * 12.0 - 8.0,
-                );
-                m.positions
-                    .push(Vec3::new(x, 0.3 * (1.3 * x).sin() * (0.9 * z).cos(), z));
-            }
-        }
-        let row = n + 1;
-        for j in 0..n {
-            for i in 0..n {
-                let a = j * row + i;
-                m.triangles.push([a, a + row, a + 1]);
-                m.triangles.push([a + 1, a + row, a + row + 1]);
-            }
-        }
-        m.triangle_materials = vec![0; m.triangles.len()];
+        let m = crate::test_mesh::hills(300, [-6.0, -8.0], 12.0, |x, z| {
+            0.3 * (1.3 * x).sin() * (0.9 * z).cos()
+        });
         s.objects.push(Object::Mesh(Arc::new(m)));
         // And large triangles through the near plane, a little below the hills.
         let mut ground = Mesh {

@@ -72,6 +72,8 @@ pub mod spot_cull;
 pub mod surface;
 pub mod surface8;
 #[cfg(test)]
+mod test_mesh;
+#[cfg(test)]
 mod test_rng;
 pub mod tiles;
 pub mod view;

@@ -454,7 +454,7 @@ fn draw_binned_avx2(data: &SceneData, geometry: &Geometry, t: usize, target: &mu
 mod tests {
     use super::*;
     use phong_model::{
-        Attenuation, Camera, Light, Material, Mesh, Object, OutputTransform, PointLight, SpotCone,
+        Attenuation, Camera, Light, Material, Object, OutputTransform, PointLight, SpotCone,
         SpotLight,
     };
 
@@ -479,35 +479,20 @@ mod tests {
             shininess: 24.0,
             ..Material::default()
         });
-        let n = 60;
-        let mut m = Mesh {
-            name: "hills".into(),
-            ..Mesh::default()
-        };
-        for j in 0..=n {
-            for i in 0..=n {
-                let (x, z) = (
-                    i as f32 / n as f32 * 16.0 - 8.0,
-                    j as f32 / n as f32 * 16.0 - 10.0,
-                );
-                let y = 0.4 * (0.9 * x).sin() * (0.7 * z).cos();
+        let mut m = crate::test_mesh::hills(60, [-8.0, -10.0], 16.0, |x, z| {
+            0.4 * (0.9 * x).sin() * (0.7 * z).cos()
+        });
+        m.normals = m
+            .positions
+            .iter()
+            .map(|p| {
                 let (dx, dz) = (
-                    0.36 * (0.9 * x).cos() * (0.7 * z).cos(),
-                    -0.28 * (0.9 * x).sin() * (0.7 * z).sin(),
+                    0.36 * (0.9 * p.x).cos() * (0.7 * p.z).cos(),
+                    -0.28 * (0.9 * p.x).sin() * (0.7 * p.z).sin(),
                 );
-                m.positions.push(Vec3::new(x, y, z));
-                m.normals.push(Vec3::new(-dx, 1.0, -dz).normalize());
-            }
-        }
-        let row = n + 1;
-        for j in 0..n {
-            for i in 0..n {
-                let a = j * row + i;
-                m.triangles.push([a, a + row, a + 1]);
-                m.triangles.push([a + 1, a + row, a + row + 1]);
-            }
-        }
-        m.triangle_materials = vec![0; m.triangles.len()];
+                Vec3::new(-dx, 1.0, -dz).normalize()
+            })
+            .collect();
         s.objects.push(Object::Mesh(Arc::new(m)));
         let spot = |position: Vec3, target: Vec3, degrees: f32, soft: bool| {
             let mut cone = SpotCone::new(degrees.to_radians());
