@@ -406,7 +406,7 @@ mod tests {
 
     /// A fine hilly grid (a triangle a sample or two across, as on the bench's dense mesh), and
     /// large triangles through the near plane, which are clipped.
-    fn hills() -> Scene {
+    fn hills_and_ground() -> Scene {
         let mut s = Scene {
             camera: Camera {
                 eye: Vec3::new(0.0, 1.5, 4.0),
@@ -449,7 +449,7 @@ mod tests {
         if !std::arch::is_x86_feature_detected!("avx2") {
             return;
         }
-        let scene = Arc::new(hills());
+        let scene = Arc::new(hills_and_ground());
         let data = SceneData::new(scene.clone()).unwrap();
         let grid = SampleGrid::new(1);
         let view = View::new(&scene, grid, data.bounds);

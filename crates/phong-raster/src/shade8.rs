@@ -85,6 +85,18 @@ impl<V: Lanes> Mat8<V> {
             alpha: V::splat(m.shininess),
         }
     }
+
+    /// Per lane, `a`'s material where `mask` is set, else `b`'s.
+    #[inline(always)]
+    pub fn select(mask: V::Mask, a: &Self, b: &Self) -> Self {
+        Mat8 {
+            ka: V3::select(mask, a.ka, b.ka),
+            kd: V3::select(mask, a.kd, b.kd),
+            ks: V3::select(mask, a.ks, b.ks),
+            ke: V3::select(mask, a.ke, b.ke),
+            alpha: V::select(mask, a.alpha, b.alpha),
+        }
+    }
 }
 
 /// Writes `v` into lane `lane` of the three coordinate arrays `dst`.

@@ -124,17 +124,11 @@ pub fn smooth_triangles8<V: Lanes>(
         if (!(first | info.bits_eq(INFO_MATERIAL_MASK, m1))).any() {
             return None;
         }
-        let (a, b) = (
-            Mat8::<V>::splat(&materials[m0 as usize]),
-            Mat8::<V>::splat(&materials[m1 as usize]),
+        let mat = Mat8::select(
+            first,
+            &Mat8::splat(&materials[m0 as usize]),
+            &Mat8::splat(&materials[m1 as usize]),
         );
-        let mat = Mat8 {
-            ka: V3::select(first, a.ka, b.ka),
-            kd: V3::select(first, a.kd, b.kd),
-            ks: V3::select(first, a.ks, b.ks),
-            ke: V3::select(first, a.ke, b.ke),
-            alpha: V::select(first, a.alpha, b.alpha),
-        };
         (mat, None)
     } else {
         (Mat8::splat(&materials[m0 as usize]), Some(m0))
