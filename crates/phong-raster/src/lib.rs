@@ -58,6 +58,7 @@ pub mod geometry;
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod geometry8;
 pub mod gouraud;
+pub mod material_lights;
 pub mod raster;
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod raster8;

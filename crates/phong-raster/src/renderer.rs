@@ -12,8 +12,10 @@ use crate::analytic::Analytic;
 use crate::clip::ClipPlanes;
 use crate::geometry::{Geometry, CLIPPED};
 use crate::gouraud::vertex_colors;
+use crate::material_lights::MaterialLights;
 use crate::raster::{draw_with_ids, TileTarget, NO_BARY};
 use crate::scene_data::{Primitive, SceneData};
+use crate::shade8::LightProducts;
 use crate::shading::{resolve, shade_tile, Rows, ShadeContext, Visible};
 use crate::shadow::ShadowMaps;
 use crate::simd::Level;
@@ -53,6 +55,8 @@ pub struct Rasterizer {
     /// Whether the lights may have changed since `shadows` were drawn (the objects have not).
     shadows_stale: bool,
     floors: SpecFloors,
+    /// The materials' coefficients times the lights' colours, rebuilt every frame.
+    products: MaterialLights<LightProducts>,
     scratch: Vec<Mutex<Scratch>>,
     stats: RenderStats,
     /// Whether tiles skip the spot lights they lie outside of (off only to test that it
@@ -86,6 +90,7 @@ impl Rasterizer {
             shadows: None,
             shadows_stale: false,
             floors: SpecFloors::default(),
+            products: MaterialLights::default(),
             scratch: Vec::new(),
             stats: RenderStats::default(),
             spot_culling: true,
@@ -262,6 +267,11 @@ impl Renderer for Rasterizer {
         // Materials and lights may change between frames (a viewer): a small table, rebuilt.
         self.floors
             .update(&self.data.shading_materials, &scene.lights);
+        self.products.update(
+            &self.data.shading_materials,
+            &scene.lights,
+            LightProducts::new,
+        );
         let threads = rayon::current_num_threads().max(1);
         if self.scratch.len() < threads {
             self.scratch.resize_with(threads, Default::default);
@@ -274,6 +284,7 @@ impl Renderer for Rasterizer {
             shadows,
             terms: s.terms,
             floors: &self.floors,
+            products: &self.products,
             background: if s.terms.emission {
                 s.background
             } else {

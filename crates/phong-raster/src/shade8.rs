@@ -99,6 +99,61 @@ impl<V: Lanes> Mat8<V> {
     }
 }
 
+/// One material's coefficients times one light's colours: what the light loop weighs and adds
+/// for a group of sixteen samples of that material. They are the same products the loop forms
+/// from [`Mat8::splat`] of the material (one `f32` multiply a channel), made once a frame
+/// instead of once a group and light ([`crate::material_lights`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LightProducts {
+    /// `ka ⊙ La_j` (for an ambient light `ka ⊙ La`).
+    pub ambient: glam::Vec3,
+    /// `kd ⊙ Ld_j`.
+    pub diffuse: glam::Vec3,
+    /// `ks ⊙ Ls_j`.
+    pub specular: glam::Vec3,
+    /// Whether the light has an ambient colour `La_j` (a point, directional or spot light's
+    /// ambient term is added only then, as without the table).
+    pub has_ambient: bool,
+}
+
+impl LightProducts {
+    /// The products of material `m` and `light`.
+    pub fn new(m: &ShadingMaterial, light: &Light) -> Self {
+        let (ld, ls, la) = light.colors();
+        LightProducts {
+            ambient: m.ambient * la,
+            diffuse: m.diffuse * ld,
+            specular: m.specular * ls,
+            has_ambient: la != glam::Vec3::ZERO,
+        }
+    }
+}
+
+/// What [`shade8_masked`] may be given per light besides the lights themselves; each slice is
+/// empty (not used) or holds one entry per light.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PerLight<'a> {
+    /// Per light, the cosine below which the group's material cannot have a specular term
+    /// above [`crate::spec_floor::NEGLIGIBLE`]: where every lane's `r·v` (or `n·h`) is at or
+    /// below it, the power is skipped and the term is 0 — a difference below `2⁻³²` per light.
+    pub floors: &'a [f32],
+    /// Per light, [`LightProducts`] of the group's one material: the `m` given with them must
+    /// be [`Mat8::splat`] of that material. The result is the same bits as without them.
+    pub products: &'a [LightProducts],
+    /// Per light, whether to skip it: spot lights whose cone every point lies outside of
+    /// ([`crate::spot_cull`]), which add nothing (the same bits as testing the cone).
+    pub skip: &'a [bool],
+}
+
+impl PerLight<'_> {
+    /// Nothing per light: every light is evaluated in full.
+    pub const NONE: PerLight<'static> = PerLight {
+        floors: &[],
+        products: &[],
+        skip: &[],
+    };
+}
+
 /// Writes `v` into lane `lane` of the three coordinate arrays `dst`.
 #[inline(always)]
 fn put3(dst: &mut [[f32; LANES]; 3], lane: usize, v: glam::Vec3) {
@@ -232,22 +287,16 @@ pub fn shade8<V: Lanes>(
     model: SpecularModel,
     visible: &mut impl Visibility<V>,
 ) -> V3<V> {
-    shade8_masked(g, m, lights, model, &TermMask::ALL, &[], &[], visible)
+    shade8_masked(g, m, lights, model, &TermMask::ALL, PerLight::NONE, visible)
 }
 
 /// [`shade8`] keeping only the terms of `mask` (the twin of [`phong_model::shade_masked`]):
 /// lights the mask drops are skipped (and `visible` is not asked for them), and only the kept
 /// terms are summed. With [`TermMask::ALL`] (a constant the compiler folds) it is `shade8`.
 ///
-/// `floors` is empty or holds, per light, the cosine of [`crate::spec_floor`] below which the
-/// sixteen points' material cannot have a specular term above [`crate::spec_floor::NEGLIGIBLE`]:
-/// where every lane's `r·v` (or `n·h`) is at or below it, the power is skipped and the term is
-/// 0 — a difference below `2⁻³²` per light.
-///
-/// `skip` is empty or holds, per light, whether to skip it: spot lights whose cone every
-/// point lies outside of ([`crate::spot_cull`]), which add nothing (the same bits as testing
-/// the cone).
-#[allow(clippy::too_many_arguments)]
+/// `per` gives, where it has them, each light's specular floor ([`crate::spec_floor`]), the
+/// products of the group's one material with its colours, and whether to skip it
+/// ([`PerLight`]).
 #[inline(always)]
 pub fn shade8_masked<V: Lanes>(
     g: &Geom8<V>,
@@ -255,10 +304,14 @@ pub fn shade8_masked<V: Lanes>(
     lights: &[Light],
     model: SpecularModel,
     mask: &TermMask,
-    floors: &[f32],
-    skip: &[bool],
+    per: PerLight,
     visible: &mut impl Visibility<V>,
 ) -> V3<V> {
+    let PerLight {
+        floors,
+        products,
+        skip,
+    } = per;
     let zero = V::splat(0.0);
     let black = V3::splat(glam::Vec3::ZERO);
     let (p, v) = (g.p, g.v);
@@ -295,7 +348,11 @@ pub fn shade8_masked<V: Lanes>(
         let (to, inv, factor, n_dot_l, l_dot_v) = match light {
             Light::Ambient(a) => {
                 if mask.ambient {
-                    acc = m.ka.mul(V3::splat(a.color)).add(acc);
+                    let ka_la = match products.get(j) {
+                        Some(p) => V3::splat(p.ambient),
+                        None => m.ka.mul(V3::splat(a.color)),
+                    };
+                    acc = ka_la.add(acc);
                 }
                 continue;
             }
@@ -350,10 +407,24 @@ pub fn shade8_masked<V: Lanes>(
         if !reached.any() {
             continue;
         }
-        let (ld, ls, la) = light.colors();
-        if mask.ambient && la != glam::Vec3::ZERO {
+        // The colours times the material's coefficients: from the table where the group is of
+        // one material (the same products), else formed here.
+        let table = products.get(j);
+        let (ld, ls, la) = match table {
+            Some(_) => (glam::Vec3::ZERO, glam::Vec3::ZERO, glam::Vec3::ZERO),
+            None => light.colors(),
+        };
+        let has_ambient = match table {
+            Some(p) => p.has_ambient,
+            None => la != glam::Vec3::ZERO,
+        };
+        if mask.ambient && has_ambient {
             let f = V::select(reached, factor, zero);
-            acc = m.ka.mul(V3::splat(la)).mul_add_scalar(f, acc);
+            let ka_la = match table {
+                Some(p) => V3::splat(p.ambient),
+                None => m.ka.mul(V3::splat(la)),
+            };
+            acc = ka_la.mul_add_scalar(f, acc);
         }
         let lit = reached & front & n_dot_l.gt(zero);
         if !lit.any() {
@@ -367,7 +438,11 @@ pub fn shade8_masked<V: Lanes>(
         let fv = factor * vis;
         if mask.diffuse {
             let dw = V::select(lit, fv * n_dot_l, zero);
-            acc = m.kd.mul(V3::splat(ld)).mul_add_scalar(dw, acc);
+            let kd_ld = match table {
+                Some(p) => V3::splat(p.diffuse),
+                None => m.kd.mul(V3::splat(ld)),
+            };
+            acc = kd_ld.mul_add_scalar(dw, acc);
         }
         if any_spec && mask.specular {
             let cos = match model {
@@ -393,7 +468,11 @@ pub fn shade8_masked<V: Lanes>(
             if worth.any() {
                 let s = pow_whole_or(cos.max(zero), m.alpha, whole_alpha);
                 let sw = V::select(spec_lanes, fv * s, zero);
-                acc = m.ks.mul(V3::splat(ls)).mul_add_scalar(sw, acc);
+                let ks_ls = match table {
+                    Some(p) => V3::splat(p.specular),
+                    None => m.ks.mul(V3::splat(ls)),
+                };
+                acc = ks_ls.mul_add_scalar(sw, acc);
             }
         }
     }
@@ -463,6 +542,195 @@ mod tests {
         for x in [0.7f32, 0.8, 0.83, 0.85, 0.899, 0.95] {
             let got = smoothstep8(e0, e1, Portable::splat(x)).0[0];
             assert_eq!(got, smoothstep(e0, e1, x), "x = {x}");
+        }
+    }
+}
+
+/// The light loop with a material's [`LightProducts`] computes the same bits as without them,
+/// on the portable lanes and on AVX2: random groups of one material under ambient, point,
+/// directional and spot lights (some with an ambient colour), both specular models, the whole
+/// model and two term masks.
+#[cfg(test)]
+mod product_tests {
+    use super::*;
+    use crate::test_rng::Rng;
+    use glam::Vec3;
+    use phong_model::light::SpotCone;
+    use phong_model::{AmbientLight, DirectionalLight, PointLight, SpotLight};
+
+    /// A float in `lo..hi`.
+    fn f(r: &mut Rng, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * (r.next() >> 40) as f32 / (1u64 << 24) as f32
+    }
+
+    fn v3(r: &mut Rng, lo: f32, hi: f32) -> Vec3 {
+        Vec3::new(f(r, lo, hi), f(r, lo, hi), f(r, lo, hi))
+    }
+
+    fn unit(r: &mut Rng) -> Vec3 {
+        v3(r, -1.0, 1.0).normalize_or(Vec3::Y)
+    }
+
+    fn lights(r: &mut Rng) -> Vec<Light> {
+        let attenuation = |r: &mut Rng| Attenuation {
+            coefficients: [f(r, 0.2, 1.0), f(r, 0.0, 0.3), f(r, 0.0, 0.1)],
+            range: None,
+        };
+        // A per-light ambient colour on about half the lights.
+        let la = |r: &mut Rng| {
+            if r.next().is_multiple_of(2) {
+                v3(r, 0.0, 0.2)
+            } else {
+                Vec3::ZERO
+            }
+        };
+        let mut lights = vec![Light::Ambient(AmbientLight {
+            color: v3(r, 0.0, 0.3),
+        })];
+        for _ in 0..2 {
+            lights.push(Light::Point(PointLight {
+                position: v3(r, -4.0, 4.0),
+                diffuse: v3(r, 0.0, 2.0),
+                specular: v3(r, 0.0, 2.0),
+                ambient: la(r),
+                attenuation: attenuation(r),
+            }));
+            lights.push(Light::Directional(DirectionalLight {
+                direction: unit(r),
+                diffuse: v3(r, 0.0, 2.0),
+                specular: v3(r, 0.0, 2.0),
+                ambient: la(r),
+            }));
+            let position = v3(r, -4.0, 4.0);
+            lights.push(Light::Spot(SpotLight {
+                position,
+                direction: (-position + unit(r)).normalize_or(Vec3::NEG_Y),
+                diffuse: v3(r, 0.0, 2.0),
+                specular: v3(r, 0.0, 2.0),
+                ambient: la(r),
+                attenuation: attenuation(r),
+                cone: SpotCone::new(f(r, 20.0, 80.0).to_radians()),
+            }));
+        }
+        lights
+    }
+
+    fn group(r: &mut Rng) -> (Points8, ShadingMaterial) {
+        let m = ShadingMaterial {
+            ambient: v3(r, 0.0, 1.0),
+            diffuse: v3(r, 0.0, 1.0),
+            specular: if r.next().is_multiple_of(5) {
+                Vec3::ZERO
+            } else {
+                v3(r, 0.0, 1.0)
+            },
+            shininess: [0.0, 1.5, 32.0, 100.3][(r.next() % 4) as usize],
+            emission: v3(r, 0.0, 0.1),
+        };
+        let mut pts = Points8::default();
+        for lane in 0..crate::simd::LANES {
+            let point = SurfacePoint {
+                position: v3(r, -2.0, 2.0),
+                normal: unit(r),
+                view: unit(r),
+                two_sided: !r.next().is_multiple_of(3),
+            };
+            pts.set_lane(lane, &point, &m);
+        }
+        (pts, m)
+    }
+
+    /// The bits of `c`.
+    fn bits<V: Lanes>(c: V3<V>) -> Vec<u32> {
+        [c.x, c.y, c.z]
+            .iter()
+            .flat_map(|v| v.to_array().map(f32::to_bits))
+            .collect()
+    }
+
+    /// With and without the products, on lanes `V`.
+    #[inline(always)]
+    fn both<V: Lanes>(
+        pts: &Points8,
+        m: &ShadingMaterial,
+        lights: &[Light],
+        model: SpecularModel,
+        mask: &TermMask,
+        products: &[LightProducts],
+    ) -> (Vec<u32>, Vec<u32>) {
+        let (g, mat) = (pts.geometry::<V>(), Mat8::<V>::splat(m));
+        let with = PerLight {
+            products,
+            ..PerLight::NONE
+        };
+        (
+            bits(shade8_masked(
+                &g,
+                &mat,
+                lights,
+                model,
+                mask,
+                PerLight::NONE,
+                &mut Unshadowed,
+            )),
+            bits(shade8_masked(
+                &g,
+                &mat,
+                lights,
+                model,
+                mask,
+                with,
+                &mut Unshadowed,
+            )),
+        )
+    }
+
+    /// [`both`] on AVX2.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn both_avx2(
+        pts: &Points8,
+        m: &ShadingMaterial,
+        lights: &[Light],
+        model: SpecularModel,
+        mask: &TermMask,
+        products: &[LightProducts],
+    ) -> (Vec<u32>, Vec<u32>) {
+        both::<crate::simd::avx2::Avx>(pts, m, lights, model, mask, products)
+    }
+
+    #[test]
+    fn products_change_no_bit() {
+        let mut r = Rng(0x2545_f491_4f6c_dd1d);
+        let masks = [
+            TermMask::ALL,
+            TermMask {
+                diffuse: false,
+                ..TermMask::ALL
+            },
+            TermMask {
+                specular: false,
+                light: Some(1),
+                ..TermMask::ALL
+            },
+        ];
+        for k in 0..3000 {
+            let lights = lights(&mut r);
+            let (pts, m) = group(&mut r);
+            let products: Vec<_> = lights.iter().map(|l| LightProducts::new(&m, l)).collect();
+            let model = [SpecularModel::Phong, SpecularModel::Blinn][k % 2];
+            let mask = &masks[k % 3];
+            let (plain, with) = both::<Portable>(&pts, &m, &lights, model, mask, &products);
+            assert_eq!(plain, with, "portable lanes, group {k}");
+            #[cfg(target_arch = "x86_64")]
+            if Level::detect() == Level::Avx2 {
+                // SAFETY: AVX2 and FMA were just detected.
+                let (plain, with) = unsafe { both_avx2(&pts, &m, &lights, model, mask, &products) };
+                assert_eq!(plain, with, "AVX2 lanes, group {k}");
+            }
         }
     }
 }

@@ -8,8 +8,9 @@
 //! lanes otherwise; the rasterizer picks the level once, when it is created.
 
 use crate::aa::SampleGrid;
+use crate::material_lights::MaterialLights;
 use crate::scene_data::{SceneData, NO_PRIMITIVE};
-use crate::shade8::{shade8_masked, Geom8, Mat8, Unshadowed, Visibility};
+use crate::shade8::{shade8_masked, Geom8, LightProducts, Mat8, PerLight, Unshadowed, Visibility};
 use crate::shadow::ShadowMaps;
 use crate::simd::portable::Portable;
 use crate::simd::{Lanes, Level, LANES, V3};
@@ -34,6 +35,8 @@ pub struct ShadeContext<'a> {
     pub terms: TermMask,
     /// The cosine floors of the highlights ([`crate::spec_floor`]).
     pub floors: &'a SpecFloors,
+    /// The materials' coefficients times the lights' colours ([`LightProducts`]).
+    pub products: &'a MaterialLights<LightProducts>,
     /// What a sample that shows nothing gets: the background, or black where the mask drops
     /// emission (which owns the background).
     pub background: Vec3,
@@ -185,9 +188,17 @@ fn light8<V: Lanes>(
 ) -> V3<V> {
     let scene = &ctx.data.scene;
     let (lights, model) = (&scene.lights, scene.settings.specular);
-    let floors = match material {
-        Some(m) => ctx.floors.of(m),
-        None => &[],
+    // A group of one material (its `mat` is that material's splat) reads the frame's tables.
+    let per = match material {
+        Some(m) => PerLight {
+            floors: ctx.floors.of(m),
+            products: ctx.products.of(m),
+            skip,
+        },
+        None => PerLight {
+            skip,
+            ..PerLight::NONE
+        },
     };
     // Three instantiations: without shadows `V_j = 1` is a constant the compiler folds away,
     // and the whole model (the common case) folds the mask away.
@@ -198,28 +209,19 @@ fn light8<V: Lanes>(
             lights,
             model,
             &TermMask::ALL,
-            floors,
-            skip,
+            per,
             &mut Unshadowed,
         ),
-        (None, false) => shade8_masked::<V>(
-            geom,
-            mat,
-            lights,
-            model,
-            &ctx.terms,
-            floors,
-            skip,
-            &mut Unshadowed,
-        ),
+        (None, false) => {
+            shade8_masked::<V>(geom, mat, lights, model, &ctx.terms, per, &mut Unshadowed)
+        }
         (Some(sh), _) => shade8_masked::<V>(
             geom,
             mat,
             lights,
             model,
             &ctx.terms,
-            floors,
-            skip,
+            per,
             &mut ShadowLanes { maps: sh, geom },
         ),
     }

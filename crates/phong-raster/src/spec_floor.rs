@@ -9,43 +9,28 @@
 //! 1 in `f32`, and 2·10⁶ times below one 8-bit step. A lane of a group that is computed is
 //! computed exactly; only whole groups under the floor get 0 for the term.
 
+use crate::material_lights::MaterialLights;
 use phong_model::{Light, ShadingMaterial};
 
 /// The largest specular term a skip may drop, per light and channel (`2⁻³²`).
 pub const NEGLIGIBLE: f32 = 1.0 / 4_294_967_296.0;
 
-/// Tables larger than this many entries (materials × lights) are not built: the floors are
-/// then 0 (nothing skipped), which is always correct.
-const MAX_ENTRIES: usize = 1 << 22;
-
-/// The cosine floors of a scene, row-major by material (a row per material, an entry per light).
+/// The cosine floors of a scene, one per material and light ([`MaterialLights`]).
 #[derive(Clone, Debug, Default)]
-pub struct SpecFloors {
-    lights: usize,
-    floors: Vec<f32>,
-}
+pub struct SpecFloors(MaterialLights<f32>);
 
 impl SpecFloors {
     /// Rebuilds the table for `materials` (their untextured coefficients) and `lights`,
     /// reusing the allocation.
     pub fn update(&mut self, materials: &[ShadingMaterial], lights: &[Light]) {
-        self.lights = lights.len();
-        self.floors.clear();
-        if materials.len().saturating_mul(lights.len()) > MAX_ENTRIES {
-            self.lights = 0;
-            return;
-        }
-        for m in materials {
-            self.floors.extend(lights.iter().map(|l| floor(m, l)));
-        }
+        self.0.update(materials, lights, floor);
     }
 
     /// The floors of material `m`, one per light; empty (nothing skipped) when there is no
     /// table.
     #[inline]
     pub fn of(&self, m: u32) -> &[f32] {
-        let start = m as usize * self.lights;
-        self.floors.get(start..start + self.lights).unwrap_or(&[])
+        self.0.of(m)
     }
 }
 

@@ -14,7 +14,7 @@ use phong_model::{
     Attenuation, DirectionalLight, Light, PointLight, ShadingMaterial, SpecularModel, SpotLight,
     TermMask,
 };
-use phong_raster::shade8::{shade8_masked, Points8};
+use phong_raster::shade8::{shade8_masked, PerLight, Points8};
 use phong_raster::simd::portable::Portable;
 use phong_raster::simd::{Lanes, LANES};
 use phong_raster::spec_floor::{SpecFloors, NEGLIGIBLE};
@@ -109,9 +109,19 @@ fn worst(model: SpecularModel) -> (f64, usize) {
         );
         let one = &mut |_, _: &_, _: &_, _| Portable::splat(1.0);
         let mask = TermMask::ALL;
-        let exact = shade8_masked::<Portable>(&g, &mat, &lights, model, &mask, &[], &[], one);
-        let floored =
-            shade8_masked::<Portable>(&g, &mat, &lights, model, &mask, table.of(0), &[], one);
+        let exact = shade8_masked::<Portable>(&g, &mat, &lights, model, &mask, PerLight::NONE, one);
+        let floored = shade8_masked::<Portable>(
+            &g,
+            &mat,
+            &lights,
+            model,
+            &mask,
+            PerLight {
+                floors: table.of(0),
+                ..PerLight::NONE
+            },
+            one,
+        );
         let (e, f) = (
             [exact.x, exact.y, exact.z],
             [floored.x, floored.y, floored.z],
