@@ -648,41 +648,35 @@ mod product_tests {
             .collect()
     }
 
-    /// With and without the products, on lanes `V`.
-    #[inline(always)]
-    fn both<V: Lanes>(
-        pts: &Points8,
-        m: &ShadingMaterial,
-        lights: &[Light],
+    /// One random case: a group of one material under some lights.
+    struct Case<'a> {
+        pts: Points8,
+        m: ShadingMaterial,
+        lights: &'a [Light],
         model: SpecularModel,
-        mask: &TermMask,
-        products: &[LightProducts],
-    ) -> (Vec<u32>, Vec<u32>) {
-        let (g, mat) = (pts.geometry::<V>(), Mat8::<V>::splat(m));
+        mask: &'a TermMask,
+        products: &'a [LightProducts],
+    }
+
+    /// The case shaded without and with the products, on lanes `V`.
+    #[inline(always)]
+    fn both<V: Lanes>(c: &Case) -> [Vec<u32>; 2] {
+        let (g, mat) = (c.pts.geometry::<V>(), Mat8::<V>::splat(&c.m));
         let with = PerLight {
-            products,
+            products: c.products,
             ..PerLight::NONE
         };
-        (
+        [PerLight::NONE, with].map(|per| {
             bits(shade8_masked(
                 &g,
                 &mat,
-                lights,
-                model,
-                mask,
-                PerLight::NONE,
+                c.lights,
+                c.model,
+                c.mask,
+                per,
                 &mut Unshadowed,
-            )),
-            bits(shade8_masked(
-                &g,
-                &mat,
-                lights,
-                model,
-                mask,
-                with,
-                &mut Unshadowed,
-            )),
-        )
+            ))
+        })
     }
 
     /// [`both`] on AVX2.
@@ -691,15 +685,8 @@ mod product_tests {
     /// The CPU must support AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn both_avx2(
-        pts: &Points8,
-        m: &ShadingMaterial,
-        lights: &[Light],
-        model: SpecularModel,
-        mask: &TermMask,
-        products: &[LightProducts],
-    ) -> (Vec<u32>, Vec<u32>) {
-        both::<crate::simd::avx2::Avx>(pts, m, lights, model, mask, products)
+    unsafe fn both_avx2(c: &Case) -> [Vec<u32>; 2] {
+        both::<crate::simd::avx2::Avx>(c)
     }
 
     #[test]
@@ -721,14 +708,20 @@ mod product_tests {
             let lights = lights(&mut r);
             let (pts, m) = group(&mut r);
             let products: Vec<_> = lights.iter().map(|l| LightProducts::new(&m, l)).collect();
-            let model = [SpecularModel::Phong, SpecularModel::Blinn][k % 2];
-            let mask = &masks[k % 3];
-            let (plain, with) = both::<Portable>(&pts, &m, &lights, model, mask, &products);
+            let case = Case {
+                pts,
+                m,
+                lights: &lights,
+                model: [SpecularModel::Phong, SpecularModel::Blinn][k % 2],
+                mask: &masks[k % 3],
+                products: &products,
+            };
+            let [plain, with] = both::<Portable>(&case);
             assert_eq!(plain, with, "portable lanes, group {k}");
             #[cfg(target_arch = "x86_64")]
             if Level::detect() == Level::Avx2 {
                 // SAFETY: AVX2 and FMA were just detected.
-                let (plain, with) = unsafe { both_avx2(&pts, &m, &lights, model, mask, &products) };
+                let [plain, with] = unsafe { both_avx2(&case) };
                 assert_eq!(plain, with, "AVX2 lanes, group {k}");
             }
         }
