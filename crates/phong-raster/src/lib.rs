@@ -1,5 +1,5 @@
 //! phong's real-time CPU rasterizer: the same Phong model as the ray tracer, drawn the way a
-//! GPU would — transform, clip, bin into 64×64 tiles, then per tile a visibility pass and a
+//! GPU would — transform, clip, bin into 128×64 tiles, then per tile a visibility pass and a
 //! deferred shading pass that lights each visible sample once, sixteen at a time with SIMD.
 //!
 //! - Meshes are rasterized with the top-left fill rule and perspective-correct interpolation;

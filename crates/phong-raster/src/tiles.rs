@@ -2,12 +2,20 @@
 //! depth, id and colour buffers (which stay in cache while a tile is drawn and shaded).
 //!
 //! Tiles are counted in samples and always hold whole pixels, so a tile resolves its own
-//! pixels: with an `a × b` sample grid a tile is `a·⌊64/a⌋ × b·⌊64/b⌋` samples.
+//! pixels: with an `a × b` sample grid a tile is `a·⌊128/a⌋ × b·⌊64/b⌋` samples.
+//!
+//! 128 × 64 rather than 64 × 64: fewer of a mesh's triangles straddle two tiles (each is set up
+//! in every tile it touches), and a tile's buffers (128 KB) still stay in a core's L2. On the
+//! bench scenes at two threads that was 2–4 % faster on every row but dense_k32, which was
+//! unchanged (`docs/benchmarks.md`, nineteenth session); 128 × 128 made dense_k32 slower
+//! (coarser spot-light culling per tile).
 
 use crate::aa::SampleGrid;
 
-/// The nominal side of a tile in samples.
-pub const TILE_SIDE: u32 = 64;
+/// The nominal width of a tile in samples.
+pub const TILE_W: u32 = 128;
+/// The nominal height of a tile in samples.
+pub const TILE_H: u32 = 64;
 
 /// How the sample grid is cut into tiles.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -58,8 +66,8 @@ impl TileRect {
 impl TileGrid {
     /// Tiles over a `grid_w × grid_h` sample grid made with `grid`.
     pub fn new(grid_w: u32, grid_h: u32, grid: SampleGrid) -> TileGrid {
-        let tile_w = grid.a * (TILE_SIDE / grid.a).max(1);
-        let tile_h = grid.b * (TILE_SIDE / grid.b).max(1);
+        let tile_w = grid.a * (TILE_W / grid.a).max(1);
+        let tile_h = grid.b * (TILE_H / grid.b).max(1);
         TileGrid {
             tile_w,
             tile_h,
@@ -123,19 +131,21 @@ impl TileGrid {
 mod tests {
     use super::*;
 
-    /// 1920×1080 at one sample: 30×17 tiles of 64, the last row 56 samples high.
+    /// 1920×1080 at one sample: 15×17 tiles of 128×64, the last row 56 samples high.
     #[test]
     fn full_hd_tiles() {
         let g = TileGrid::new(1920, 1080, SampleGrid::new(1));
-        assert_eq!((g.tiles_x, g.tiles_y), (30, 17));
+        assert_eq!((g.tiles_x, g.tiles_y), (15, 17));
         let last = g.rect(g.count() - 1);
-        assert_eq!((last.width(), last.height()), (64, 1080 - 16 * 64));
+        assert_eq!((last.width(), last.height()), (128, 1080 - 16 * 64));
+        assert_eq!(g.shifts(), Some((7, 6)));
     }
 
-    /// With a 3×3 grid a tile is 63×63 samples: 21×21 whole pixels.
+    /// With a 3×3 grid a tile is 126×63 samples: 42×21 whole pixels.
     #[test]
     fn tiles_hold_whole_pixels() {
         let g = TileGrid::new(300, 300, SampleGrid::new(9));
-        assert_eq!((g.tile_w, g.tile_h), (63, 63));
+        assert_eq!((g.tile_w, g.tile_h), (126, 63));
+        assert_eq!(g.shifts(), None);
     }
 }
