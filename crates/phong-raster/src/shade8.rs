@@ -129,6 +129,69 @@ impl LightProducts {
     }
 }
 
+/// Light `j`'s colours times a group's coefficients, where [`shade8_masked`] adds them: from
+/// the frame's table ([`LightProducts`], for a group of one material) or formed from the light's
+/// own colours (the same products, one multiply a channel), only where a term needs one.
+#[derive(Clone, Copy)]
+enum Colors<'a> {
+    Table(&'a LightProducts),
+    Light {
+        ld: glam::Vec3,
+        ls: glam::Vec3,
+        la: glam::Vec3,
+    },
+}
+
+impl<'a> Colors<'a> {
+    /// The table's entry where there is one, else `light`'s colours.
+    #[inline(always)]
+    fn of(table: Option<&'a LightProducts>, light: &Light) -> Self {
+        match table {
+            Some(p) => Colors::Table(p),
+            None => {
+                let (ld, ls, la) = light.colors();
+                Colors::Light { ld, ls, la }
+            }
+        }
+    }
+
+    /// Whether the light has an ambient colour (`La_j`, or an ambient light's `La`).
+    #[inline(always)]
+    fn has_ambient(&self) -> bool {
+        match self {
+            Colors::Table(p) => p.has_ambient,
+            Colors::Light { la, .. } => *la != glam::Vec3::ZERO,
+        }
+    }
+
+    /// `ka ⊙ La_j`.
+    #[inline(always)]
+    fn ambient<V: Lanes>(&self, m: &Mat8<V>) -> V3<V> {
+        match self {
+            Colors::Table(p) => V3::splat(p.ambient),
+            Colors::Light { la, .. } => m.ka.mul(V3::splat(*la)),
+        }
+    }
+
+    /// `kd ⊙ Ld_j`.
+    #[inline(always)]
+    fn diffuse<V: Lanes>(&self, m: &Mat8<V>) -> V3<V> {
+        match self {
+            Colors::Table(p) => V3::splat(p.diffuse),
+            Colors::Light { ld, .. } => m.kd.mul(V3::splat(*ld)),
+        }
+    }
+
+    /// `ks ⊙ Ls_j`.
+    #[inline(always)]
+    fn specular<V: Lanes>(&self, m: &Mat8<V>) -> V3<V> {
+        match self {
+            Colors::Table(p) => V3::splat(p.specular),
+            Colors::Light { ls, .. } => m.ks.mul(V3::splat(*ls)),
+        }
+    }
+}
+
 /// What [`shade8_masked`] may be given per light besides the lights themselves; each slice is
 /// empty (not used) or holds one entry per light.
 #[derive(Clone, Copy, Debug, Default)]
@@ -346,13 +409,9 @@ pub fn shade8_masked<V: Lanes>(
         // The light direction is `l = to · inv` (`inv = 1/d`; 1 for a directional light),
         // formed where it is used: local illumination with Phong's `r·v` never needs it.
         let (to, inv, factor, n_dot_l, l_dot_v) = match light {
-            Light::Ambient(a) => {
+            Light::Ambient(_) => {
                 if mask.ambient {
-                    let ka_la = match products.get(j) {
-                        Some(p) => V3::splat(p.ambient),
-                        None => m.ka.mul(V3::splat(a.color)),
-                    };
-                    acc = ka_la.add(acc);
+                    acc = Colors::of(products.get(j), light).ambient(m).add(acc);
                 }
                 continue;
             }
@@ -407,24 +466,10 @@ pub fn shade8_masked<V: Lanes>(
         if !reached.any() {
             continue;
         }
-        // The colours times the material's coefficients: from the table where the group is of
-        // one material (the same products), else formed here.
-        let table = products.get(j);
-        let (ld, ls, la) = match table {
-            Some(_) => (glam::Vec3::ZERO, glam::Vec3::ZERO, glam::Vec3::ZERO),
-            None => light.colors(),
-        };
-        let has_ambient = match table {
-            Some(p) => p.has_ambient,
-            None => la != glam::Vec3::ZERO,
-        };
-        if mask.ambient && has_ambient {
+        let colors = Colors::of(products.get(j), light);
+        if mask.ambient && colors.has_ambient() {
             let f = V::select(reached, factor, zero);
-            let ka_la = match table {
-                Some(p) => V3::splat(p.ambient),
-                None => m.ka.mul(V3::splat(la)),
-            };
-            acc = ka_la.mul_add_scalar(f, acc);
+            acc = colors.ambient(m).mul_add_scalar(f, acc);
         }
         let lit = reached & front & n_dot_l.gt(zero);
         if !lit.any() {
@@ -438,11 +483,7 @@ pub fn shade8_masked<V: Lanes>(
         let fv = factor * vis;
         if mask.diffuse {
             let dw = V::select(lit, fv * n_dot_l, zero);
-            let kd_ld = match table {
-                Some(p) => V3::splat(p.diffuse),
-                None => m.kd.mul(V3::splat(ld)),
-            };
-            acc = kd_ld.mul_add_scalar(dw, acc);
+            acc = colors.diffuse(m).mul_add_scalar(dw, acc);
         }
         if any_spec && mask.specular {
             let cos = match model {
@@ -468,11 +509,7 @@ pub fn shade8_masked<V: Lanes>(
             if worth.any() {
                 let s = pow_whole_or(cos.max(zero), m.alpha, whole_alpha);
                 let sw = V::select(spec_lanes, fv * s, zero);
-                let ks_ls = match table {
-                    Some(p) => V3::splat(p.specular),
-                    None => m.ks.mul(V3::splat(ls)),
-                };
-                acc = ks_ls.mul_add_scalar(sw, acc);
+                acc = colors.specular(m).mul_add_scalar(sw, acc);
             }
         }
     }
