@@ -103,7 +103,7 @@ def main():
     ap.add_argument("--rounds", type=int, default=6, help="rounds of every scene (default 6)")
     ap.add_argument("--work", default="/tmp/phong-bench", help="where the bench is laid out")
     ap.add_argument("--phong", default=os.path.join(ROOT, "target", "release", "phong"),
-                    help="the phong binary (default: the release build, built if missing)")
+                    help="the phong binary (default: the release build, built first)")
     ap.add_argument("--frames", type=int, default=10, help="phong's frames a run (default 10)")
     ap.add_argument("--gl-frames", type=int, default=5, help="llvmpipe's frames a run (default 5)")
     ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated scene names")
@@ -122,6 +122,11 @@ def main():
         if not bounds[name] > 0:
             sys.exit(f"error: --bound {b!r}: the bound must be a positive number of ms")
     scenes = [s for s in a.scenes.split(",") if s]
+    if not scenes:
+        sys.exit("error: --scenes names no scene")
+    for name in bounds:
+        if name not in scenes:
+            sys.exit(f"error: --bound {name}=…: {name!r} is not one of the scenes run ({', '.join(scenes)})")
     lay_out(a.work)
     for s in scenes:
         for ext in ("toml", "json"):
@@ -131,6 +136,8 @@ def main():
     if a.phong == os.path.join(ROOT, "target", "release", "phong"):
         subprocess.run(["cargo", "build", "--release", "--bin", "phong", "--manifest-path",
                         os.path.join(ROOT, "Cargo.toml")], check=True)
+    if not os.access(a.phong, os.X_OK):
+        sys.exit(f"error: --phong {a.phong}: not an executable file")
     subprocess.run(["make", "-s", "-C", os.path.join(a.work, "gl"), "phongbench"], check=True)
     runs = {s: [] for s in scenes}
     for r in range(1, a.rounds + 1):
