@@ -311,13 +311,27 @@ fn distance_terms<V: Lanes>(att: &Attenuation, d2: V) -> (V, V) {
     (inv_d, attenuation(att, d2, inv_d))
 }
 
+/// Whether `att`'s factor ([`attenuation`]) is a number `≥ 0` at every distance and positive
+/// wherever it is not 0 in the scalar code too: `a > 0` (so `a + b·d + c·d² ≥ a`, never 0),
+/// `b, c ≥ 0`, and no range (whose window is 0 beyond it). A lane with `n·l > 0` (a number)
+/// then needs no `factor > 0` test: where its factor is 0 (underflow, or `q` overflowing)
+/// its terms add 0.
+#[inline(always)]
+fn positive(att: &Attenuation) -> bool {
+    let [a, b, c] = att.coefficients;
+    a > 0.0 && b >= 0.0 && c >= 0.0 && att.range.is_none()
+}
+
 /// The attenuation of [`distance_terms`] from `d2` and its `inv_d = 1/√d2`.
 #[inline(always)]
 fn attenuation<V: Lanes>(att: &Attenuation, d2: V, inv_d: V) -> V {
     let [a, b, c] = att.coefficients;
     let d = d2 * inv_d;
     let q = (V::splat(c).mul_add(d, V::splat(b))).mul_add(d, V::splat(a));
-    let mut f = q.recip();
+    // `q` clamped to the largest finite `f32` (`min` takes it for NaN too): the reciprocal's
+    // Newton step makes NaN of `1/∞`, and a lane's factor is then a number, 0 where the
+    // scalar `1/q` is 0 ([`positive`] relies on it). Finite `q` is unchanged.
+    let mut f = q.min(V::splat(f32::MAX)).recip();
     if let Some(range) = att.range {
         let ratio = d * V::splat(1.0 / range);
         let ratio2 = ratio * ratio;
@@ -408,7 +422,14 @@ pub fn shade8_masked<V: Lanes>(
         //
         // The light direction is `l = to · inv` (`inv = 1/d`; 1 for a directional light),
         // formed where it is used: local illumination with Phong's `r·v` never needs it.
-        let (to, inv, factor, n_dot_l, l_dot_v) = match light {
+        //
+        // `gate`: the lanes the light can reach, where that is not every lane with `n·l > 0`
+        // (`None`). A directional light reaches every point it faces, and so does a point
+        // light whose attenuation is positive at every distance (`a > 0`, no range): where
+        // `n·l` is a number, `1/(a + b·d + c·d²)` is positive (or underflows to 0, which adds
+        // 0). A spot light with such an attenuation reaches its cone. Otherwise the gate is
+        // `factor > 0`, as in the scalar code (false for NaN too: a light exactly at p).
+        let (to, inv, factor, n_dot_l, l_dot_v, gate) = match light {
             Light::Ambient(_) => {
                 if mask.ambient {
                     acc = Colors::of(products.get(j), light).ambient(m).add(acc);
@@ -423,13 +444,15 @@ pub fn shade8_masked<V: Lanes>(
                     V::splat(1.0),
                     n.dot_fused(l),
                     l.dot_fused(v),
+                    None,
                 )
             }
             Light::Point(pt) => {
                 let to = V3::splat(pt.position).sub(p);
                 let (inv_d, f) = distance_terms(&pt.attenuation, to.dot_fused(to));
                 let (ndt, tdv) = (n.dot_fused(to), to.dot_fused(v));
-                (to, inv_d, f, ndt * inv_d, tdv * inv_d)
+                let gate = (!positive(&pt.attenuation)).then(|| f.gt(zero));
+                (to, inv_d, f, ndt * inv_d, tdv * inv_d, gate)
             }
             Light::Spot(s) => {
                 let to = V3::splat(s.position).sub(p);
@@ -452,26 +475,30 @@ pub fn shade8_masked<V: Lanes>(
                 if let Some(cos_inner) = s.cone.cos_inner {
                     spot = spot * smoothstep8(s.cone.cos_cutoff, cos_inner, cos_gamma);
                 }
-                (
-                    to,
-                    inv_d,
-                    V::select(inside, spot * f, zero),
-                    ndt * inv_d,
-                    tdv * inv_d,
-                )
+                let factor = V::select(inside, spot * f, zero);
+                let gate = if positive(&s.attenuation) {
+                    inside
+                } else {
+                    factor.gt(zero)
+                };
+                (to, inv_d, factor, ndt * inv_d, tdv * inv_d, Some(gate))
             }
         };
-        // `factor > 0` is false for NaN too (a light exactly at p), as in the scalar code.
-        let reached = factor.gt(zero);
-        if !reached.any() {
-            continue;
+        if let Some(g) = gate {
+            if !g.any() {
+                continue;
+            }
         }
         let colors = Colors::of(products.get(j), light);
         if mask.ambient && colors.has_ambient() {
-            let f = V::select(reached, factor, zero);
+            let f = V::select(factor.gt(zero), factor, zero);
             acc = colors.ambient(m).mul_add_scalar(f, acc);
         }
-        let lit = reached & front & n_dot_l.gt(zero);
+        let faced = front & n_dot_l.gt(zero);
+        let lit = match gate {
+            Some(g) => g & faced,
+            None => faced,
+        };
         if !lit.any() {
             continue;
         }
@@ -724,6 +751,105 @@ mod product_tests {
     #[target_feature(enable = "avx2,fma")]
     unsafe fn both_avx2(c: &Case) -> [Vec<u32>; 2] {
         both::<crate::simd::avx2::Avx>(c)
+    }
+
+    /// `lights` with a range too far to matter on every point and spot light: the window is
+    /// exactly 1, and [`positive`] is false, so every light takes the `factor > 0` gate.
+    fn gated(lights: &[Light]) -> Vec<Light> {
+        let far = |a: &Attenuation| Attenuation {
+            range: Some(1e30),
+            ..*a
+        };
+        lights
+            .iter()
+            .map(|l| match l {
+                Light::Point(p) => Light::Point(PointLight {
+                    attenuation: far(&p.attenuation),
+                    ..p.clone()
+                }),
+                Light::Spot(s) => Light::Spot(SpotLight {
+                    attenuation: far(&s.attenuation),
+                    ..s.clone()
+                }),
+                other => other.clone(),
+            })
+            .collect()
+    }
+
+    /// The case shaded with its lights and with their [`gated`] twins, on lanes `V`.
+    #[inline(always)]
+    fn gates<V: Lanes>(c: &Case, twins: &[Light]) -> [Vec<u32>; 2] {
+        let (g, mat) = (c.pts.geometry::<V>(), Mat8::<V>::splat(&c.m));
+        [c.lights, twins].map(|lights| {
+            bits(shade8_masked(
+                &g,
+                &mat,
+                lights,
+                c.model,
+                c.mask,
+                PerLight::NONE,
+                &mut Unshadowed,
+            ))
+        })
+    }
+
+    /// [`gates`] on AVX2.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn gates_avx2(c: &Case, twins: &[Light]) -> [Vec<u32>; 2] {
+        gates::<crate::simd::avx2::Avx>(c, twins)
+    }
+
+    /// Lights whose attenuation is positive at every distance skip the `factor > 0` test
+    /// (a directional light always did): the same bits as with the test, for random groups,
+    /// a light far enough for `a + b·d + c·d²` to overflow, and a light on a sample point.
+    #[test]
+    fn positive_attenuation_changes_no_bit() {
+        let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+        for k in 0..2000 {
+            let mut lights = lights(&mut r);
+            let (pts, m) = group(&mut r);
+            // `q` overflows: d ≈ 1.4·10¹⁸, c·d² ≈ 10⁴⁶.
+            lights.push(Light::Point(PointLight {
+                position: Vec3::new(1e18, 1e18, 0.0),
+                diffuse: v3(&mut r, 0.5, 2.0),
+                specular: v3(&mut r, 0.5, 2.0),
+                ambient: v3(&mut r, 0.0, 0.2),
+                attenuation: Attenuation {
+                    coefficients: [1.0, 0.0, 1e10],
+                    range: None,
+                },
+            }));
+            // On lane 0's point: d = 0.
+            let on = pts.geometry::<Portable>().p;
+            lights.push(Light::Point(PointLight {
+                position: Vec3::new(on.x.to_array()[0], on.y.to_array()[0], on.z.to_array()[0]),
+                diffuse: v3(&mut r, 0.5, 2.0),
+                specular: v3(&mut r, 0.5, 2.0),
+                ambient: v3(&mut r, 0.0, 0.2),
+                attenuation: Attenuation::default(),
+            }));
+            let twins = gated(&lights);
+            let case = Case {
+                pts,
+                m,
+                lights: &lights,
+                model: [SpecularModel::Phong, SpecularModel::Blinn][k % 2],
+                mask: &TermMask::ALL,
+                products: &[],
+            };
+            let [plain, twin] = gates::<Portable>(&case, &twins);
+            assert_eq!(plain, twin, "portable lanes, group {k}");
+            #[cfg(target_arch = "x86_64")]
+            if Level::detect() == Level::Avx2 {
+                // SAFETY: AVX2 and FMA were just detected.
+                let [plain, twin] = unsafe { gates_avx2(&case, &twins) };
+                assert_eq!(plain, twin, "AVX2 lanes, group {k}");
+            }
+        }
     }
 
     #[test]
