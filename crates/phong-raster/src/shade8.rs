@@ -311,11 +311,10 @@ fn distance_terms<V: Lanes>(att: &Attenuation, d2: V) -> (V, V) {
     (inv_d, attenuation(att, d2, inv_d))
 }
 
-/// Whether `att`'s factor ([`attenuation`]) is a number `≥ 0` at every distance and positive
-/// wherever it is not 0 in the scalar code too: `a > 0` (so `a + b·d + c·d² ≥ a`, never 0),
-/// `b, c ≥ 0`, and no range (whose window is 0 beyond it). A lane with `n·l > 0` (a number)
-/// then needs no `factor > 0` test: where its factor is 0 (underflow, or `q` overflowing)
-/// its terms add 0.
+/// Whether `att`'s factor ([`attenuation`]) is a number `≥ 0` at every distance: `a > 0` (so
+/// `a + b·d + c·d² ≥ a`, never 0), `b, c ≥ 0`, and no range (whose window is 0 beyond it). A
+/// lane with `n·l > 0` (a number) then needs no `factor > 0` test: where its factor is 0
+/// (underflow, or `q` overflowing to infinity, where the scalar `1/q` is 0 too) its terms add 0.
 #[inline(always)]
 fn positive(att: &Attenuation) -> bool {
     let [a, b, c] = att.coefficients;
@@ -346,9 +345,10 @@ fn attenuation<V: Lanes>(att: &Attenuation, d2: V, inv_d: V) -> V {
 /// Evaluates the formula at sixteen points.
 ///
 /// `visible(j, n, l, lit)` is `V_j` for light `j` per lane, in `[0, 1]` (shadow maps filter it,
-/// so it may be fractional): asked only when `lit` (front face, `n·l > 0`, `att·spot > 0`) has a
-/// lane, and read only in those lanes; `n` is the normal turned towards the viewer. Return
-/// `V::splat(1.0)` for local illumination.
+/// so it may be fractional): asked only when `lit` (front face, `n·l > 0`, and `att·spot > 0`,
+/// or for a light whose attenuation is positive at every distance inside its cone, where a
+/// factor that underflowed to 0 adds 0) has a lane, and read only in those lanes; `n` is the
+/// normal turned towards the viewer. Return `V::splat(1.0)` for local illumination.
 ///
 /// The lights run in order, as the scalar code's do, but every term goes into one sum, from
 /// `ke` on, light by light (the scalar code sums each term over the lights, then adds the
