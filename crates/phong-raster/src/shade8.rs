@@ -451,7 +451,13 @@ pub fn shade8_masked<V: Lanes>(
                 let to = V3::splat(pt.position).sub(p);
                 let (inv_d, f) = distance_terms(&pt.attenuation, to.dot_fused(to));
                 let (ndt, tdv) = (n.dot_fused(to), to.dot_fused(v));
-                let gate = (!positive(&pt.attenuation)).then(|| f.gt(zero));
+                // An `if`, not `bool::then` with a closure: a closure is compiled without this
+                // function's CPU features, and the compare could become a call.
+                let gate = if positive(&pt.attenuation) {
+                    None
+                } else {
+                    Some(f.gt(zero))
+                };
                 (to, inv_d, f, ndt * inv_d, tdv * inv_d, gate)
             }
             Light::Spot(s) => {
